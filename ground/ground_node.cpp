@@ -248,6 +248,27 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
       watermark_writer.write(m);
     }
   };
+  // The event table (DESIGN §6): the scenario's scripted events of step k and every member drop, archived
+  // when the world's StepStatus of step k arrives (INSERT OR IGNORE keeps replays idempotent).
+  std::set<std::pair<std::uint32_t, std::uint32_t>> drops_archived;  // (kind, id)
+  const auto archive_step_events = [&](const ffsim::StepStatus& st) {
+    for (const auto& e : s.events) {
+      if (e.step != st.step()) continue;
+      std::string detail = e.kind == scenario::EventKind::ground_command ? fmt::format("text={}", e.text)
+                                                                         : fmt::format("sc={}", e.sc_id);
+      if (e.value != 0.0) detail += fmt::format(" value={}", e.value);
+      archive.insert(ArchiveEvent{st.step(), st.t(), "scenario", scenario::to_string(e.kind), detail});
+    }
+    for (const auto& d : st.dropped()) {
+      if (!drops_archived.insert({d.kind(), d.id()}).second) continue;
+      static constexpr const char* kReasons[] = {"unknown", "timeout", "participant_lost", "event", "exited"};
+      const char* reason = d.reason() < std::size(kReasons) ? kReasons[d.reason()] : "unknown";
+      archive.insert(
+          ArchiveEvent{d.step(), st.t(), "world", "member_dropped",
+                       fmt::format("{}={} reason={}", d.kind() == ffsim::KIND_SPACECRAFT ? "sc" : "member",
+                                   d.id(), reason)});
+    }
+  };
   // Highest step received per (table, spacecraft): the run's tail must be in before the ground leaves.
   std::map<std::uint32_t, std::uint64_t> last_hk, last_nav, last_range, last_truth;
   std::vector<std::uint32_t> final_live;
@@ -263,6 +284,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
             using T = std::decay_t<decltype(x)>;
             if constexpr (std::is_same_v<T, ffsim::StepStatus>) {
               summary.last_step = std::max(summary.last_step, x.step());
+              archive_step_events(x);
               if (x.final_step()) {
                 summary.final_step_seen = true;
                 final_live = x.live_ids();

@@ -54,6 +54,8 @@ nav::RelativeNavConfig FlightCore::relative_config() const {
   r.p0_pos_m = cfg_.nav.p0_pos_m;
   r.p0_vel_mps = cfg_.nav.p0_vel_mps;
   r.p0_bias_m = cfg_.nav.p0_range_bias_m;
+  const double sa = cfg_.nav.process_noise_accel_mps2;
+  r.q_accel_m2ps3 = 2.0 * sa * sa * cfg_.nav.process_noise_tau_s;  // zero-frequency PSD of the GM process
   r.own_gnss.sigma_pos_m = cfg_.sensors.gnss.white_sigma_m;  // the common error cancels in the difference
   r.chief_gnss.sigma_pos_m = cfg_.sensors.gnss.white_sigma_m;
   r.isl.sigma_range_m = cfg_.sensors.ranging.range_sigma_m;

@@ -86,6 +86,43 @@ Result<Mat6> GimAlfriendModel::element_jacobian(double t_ref, double t) const {
   return j;
 }
 
+Result<Mat6> GimAlfriendModel::mean_to_osculating_jacobian(double t) const {
+  if (mean_state_) return Mat6(Mat6::Identity());
+  auto m = chief_mean_at(t);
+  if (!m) return tl::unexpected(m.error());
+  auto as_vec = [](const NonsingularElements& e) {
+    Vec6 v;
+    v << e.a_m, e.theta_rad, e.i_rad, e.q1, e.q2, e.raan_rad;
+    return v;
+  };
+  Mat6 d;  // D = I − J2 Re² (D^(lp) + D^(sp1) + D^(sp2)) (7.126), App. F, as ∂(App. E)/∂ǣ
+  for (int k = 0; k < 6; ++k) {
+    const double h = k == 0 ? 1e-7 * m->a_m : 1e-7;
+    NonsingularElements p = *m, q = *m;
+    double* fp[6] = {&p.a_m, &p.theta_rad, &p.i_rad, &p.q1, &p.q2, &p.raan_rad};
+    double* fq[6] = {&q.a_m, &q.theta_rad, &q.i_rad, &q.q1, &q.q2, &q.raan_rad};
+    *fp[k] += h;
+    *fq[k] -= h;
+    d.col(k) =
+        (as_vec(elements::mean_to_osculating(p, earth_)) - as_vec(elements::mean_to_osculating(q, earth_))) /
+        (2.0 * h);
+  }
+  return d;
+}
+
+Result<Vec6> GimAlfriendModel::propagate_elements(const Vec6& de0, double t0, double t1) const {
+  // (7.63)–(7.64): δǣ(t0) = D⁻¹(t0) δæ(t0); then x(t1) = Σ(t1) D(t1) φ̄(t1, t0) δǣ(t0) (7.61), (7.65).
+  auto d0 = mean_to_osculating_jacobian(t0);
+  if (!d0) return tl::unexpected(d0.error());
+  auto j1 = element_jacobian(t0, t1);
+  if (!j1) return tl::unexpected(j1.error());
+  const Eigen::FullPivLU<Mat6> lu(*d0);
+  if (!lu.isInvertible()) {
+    return make_error(ErrorCode::invalid_argument, "gim_alfriend.cpp: D(t0) singular");
+  }
+  return Vec6(*j1 * lu.solve(de0));
+}
+
 Result<Mat6> GimAlfriendModel::stm(double t0, double t1) const {
   auto j0 = element_jacobian(t0, t0);
   if (!j0) return tl::unexpected(j0.error());

@@ -2,7 +2,7 @@
 # ffsim_cli_common: the command-line conventions every ffsim process shares (exit codes, --log-level, logging).
 ffsim_add_library(ffsim_cli_common SOURCES cli.cpp DEPS ffsim_bus CLI11::CLI11 spdlog::spdlog)
 ffsim_add_library(ffsim_cli
-  SOURCES commands.cpp topic_cmd.cpp run_cmd.cpp run_summary.cpp
+  SOURCES commands.cpp topic_cmd.cpp run_cmd.cpp run_summary.cpp analyze_cmd.cpp
   DEPS ffsim_cli_common ffsim_scenario ffsim_archive nlohmann_json::nlohmann_json)
 target_sources(ffsim_cli PRIVATE astro_cmd.cpp astro_case_yaml.cpp validate_cmd.cpp)  # astro compare, validate
 target_link_libraries(ffsim_cli PUBLIC ffsim_astro yaml-cpp)

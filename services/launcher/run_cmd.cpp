@@ -45,6 +45,7 @@ struct RunOptions {
   std::string qos_file;
   bool multi_host = false;
   bool json = false;
+  std::size_t spacecraft_per_process = 1;
 };
 
 struct Child {
@@ -127,6 +128,14 @@ int run(const RunOptions& o) {
   const scenario::Scenario& s = *loaded;
   if (s.spacecraft.size() > 117)
     throw InputError("at most 117 spacecraft per domain (participant ids 2..118)");
+  if (o.spacecraft_per_process > 1) {
+    for (const auto& e : s.events)
+      if (e.kind == scenario::EventKind::kill_spacecraft)
+        throw InputError(fmt::format(
+            "{}: a kill_spacecraft event needs one spacecraft per process (the world kills the process "
+            "that hosts it): drop --spacecraft-per-process {} or the event",
+            o.scenario, o.spacecraft_per_process));
+  }
 
   const fs::path runs = o.runs_dir;
   int lock_fd = -1;
@@ -159,17 +168,28 @@ int run(const RunOptions& o) {
     a.insert(a.end(), {"--archive", archive});
     children.push_back(spawn("ground", argv_of("ffsim-ground", a), false));
   }
+  // Spacecraft processes: K flight-software parts each (K = --spacecraft-per-process), one participant per
+  // spacecraft either way.
   int participant_id = 2;
-  for (const auto& sc : s.spacecraft) {
+  std::vector<std::string> group_args;
+  std::string group_name;
+  std::size_t in_group = 0;
+  for (std::size_t i = 0; i < s.spacecraft.size(); ++i) {
+    const auto& sc = s.spacecraft[i];
     auto part = scenario::flight_software_part(s, sc.sc_id);
     if (!part) throw RuntimeError(part.error().message);
     const auto fsw = dir / fmt::format("fsw-{}.yaml", sc.sc_id);
     if (auto w = scenario::write_flight_software_file(fsw.string(), *part); !w)
       throw RuntimeError(w.error().message);
-    children.push_back(spawn(fmt::format("sc-{}", sc.sc_id),
-                             argv_of("ffsim-spacecraft", {"--fsw", fsw.string(), "--participant-id",
-                                                          std::to_string(participant_id++)}),
-                             false));
+    group_args.insert(group_args.end(),
+                      {"--fsw", fsw.string(), "--participant-id", std::to_string(participant_id++)});
+    group_name += (group_name.empty() ? "sc-" : "+") + std::to_string(sc.sc_id);
+    if (++in_group == o.spacecraft_per_process || i + 1 == s.spacecraft.size()) {
+      children.push_back(spawn(group_name, argv_of("ffsim-spacecraft", group_args), false));
+      group_args.clear();
+      group_name.clear();
+      in_group = 0;
+    }
   }
   {
     auto a = scenario_args;
@@ -282,17 +302,7 @@ int run(const RunOptions& o) {
       j["archive"] = archive;
       j["wall_s"] = wall_s;
       j["steps"] = s.steps();
-      for (const auto& r : rows) {
-        nlohmann::ordered_json x;
-        x["sc_id"] = r.sc_id;
-        x["role"] = r.role;
-        x["dv_used_mps"] = r.dv_used_mps;
-        x["fuel_left_kg"] = r.fuel_left_kg;
-        x["nav_error_rms_m"] = r.nav_error_rms_m ? nlohmann::json(*r.nav_error_rms_m) : nlohmann::json();
-        x["formation_error_rms_m"] =
-            r.formation_error_rms_m ? nlohmann::json(*r.formation_error_rms_m) : nlohmann::json();
-        j["spacecraft"].push_back(x);
-      }
+      j["spacecraft"] = nlohmann::ordered_json::parse(summary_json(rows));
       std::printf("%s\n", j.dump().c_str());
     } else {
       std::printf("%s", format_summary_table(rows).c_str());
@@ -316,6 +326,9 @@ void add_run_command(CLI::App& app) {
   r->add_option("--archive", o.archive, "SQLite archive to write (default runs/<id>/archive.db)");
   r->add_option("--runs-dir", o.runs_dir, "where runs/<id>/ go");
   r->add_option("--realtime", o.realtime, "pace the run at R × real time (the barrier is kept)")
+      ->check(CLI::PositiveNumber);
+  r->add_option("--spacecraft-per-process", o.spacecraft_per_process,
+                "host K spacecraft participants in one process (large swarms; default 1)")
       ->check(CLI::PositiveNumber);
   r->add_option("--qos", o.qos_file, "Fast DDS XML profiles over the QoS table")->check(CLI::ExistingFile);
   r->add_flag("--multi-host", o.multi_host, "allow transports off loopback");

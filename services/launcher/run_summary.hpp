@@ -1,8 +1,13 @@
 #pragma once
-// The end-of-run table of `ffsim run` (issue: world): per spacecraft its role, Δv used, fuel left, navigation
-// error RMS (relative estimate vs truth in the chief's LVLH) and formation error RMS (‖ρ_truth − ρ_ref(t)‖
-// about the chief, ρ_ref from the slot: PCO/GCO by the CW closed form, along-track as a fixed offset), from
-// the archive.
+// The end-of-run analysis of `ffsim run` and `ffsim analyze` (issues: world, spacecraft), from the archive
+// alone: per spacecraft its role, Δv used (Σ‖Δv‖₂ and Σ‖Δv‖₁, and the cross-track part per orbit), fuel left;
+// per deputy the navigation accuracy (relative estimate vs truth in the chief's LVLH) and the formation error
+// ‖ρ_truth − ρ_ref(t)‖ about the chief (ρ_ref from the slot: PCO/GCO by the CW closed form, along-track as a
+// fixed offset, phases advancing at the guidance's α̇ when the ground rotates the formation).
+// Truth relative states use the same LVLH as the filter: the chief's angular velocity including ω_x from
+// its J2 acceleration (astro/frames/lvlh.hpp), so velocity errors are not a frame-convention artefact.
+// NEES: (x̂ − x)ᵀ P⁻¹ (x̂ − x) over the 6 kinematic states; the two-sided 95 % band of χ²(6) is
+// [1.2373, 14.449].
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -12,19 +17,40 @@
 
 namespace ffsim::cli {
 
+struct NavAccuracy {
+  double from_t_s = 0.0;          // analysis window [from_t_s, end]
+  std::int64_t samples = 0;       // steps with a valid relative estimate in the window
+  double pos_rms_m = 0.0;         // 3D relative position error RMS
+  double los_rms_m = 0.0;         // error along the line of sight to the chief
+  double vel_rms_mps = 0.0;       // 3D relative velocity error RMS
+  double nees_mean = 0.0;         // mean NEES (6 states; consistent: 6)
+  double nees_in_band = 0.0;      // fraction of steps with NEES in the 95 % χ²(6) band
+  double sigma_pos_mean_m = 0.0;  // mean √trace of the position covariance
+};
+
 struct SpacecraftSummary {
   std::uint32_t sc_id = 0;
-  std::string role;  // chief | deputy
-  double dv_used_mps = 0.0;
+  std::string role;                           // chief | deputy (at the last step)
+  double dv_used_mps = 0.0;                   // Σ‖Δv‖₂ (the book's metric)
+  double dv_used_l1_mps = 0.0;                // Σ‖Δv‖₁
+  double dv_cross_track_per_orbit_mps = 0.0;  // Σ|Δv_z| per orbit (book 10.47 compares to this)
   double fuel_left_kg = 0.0;
-  std::optional<double> nav_error_rms_m;        // deputies with a relative estimate
-  std::optional<double> formation_error_rms_m;  // deputies
+  std::optional<double> nav_error_rms_m;        // deputies: whole run
+  std::optional<NavAccuracy> nav;               // deputies: the analysis window
+  std::optional<double> formation_error_rms_m;  // deputies: whole run
+  std::optional<double> formation_error_max_after_first_orbit_m;
   std::int64_t housekeeping_rows = 0;
   std::int64_t truth_rows = 0;
 };
 
+struct SummaryOptions {
+  double window_from_fraction = 0.5;  // navigation window: the last half of the run by default
+};
+
 std::vector<SpacecraftSummary> summarize_run(const scenario::Scenario& scenario,
-                                             const std::string& archive_path);
+                                             const std::string& archive_path,
+                                             const SummaryOptions& options = {});
 std::string format_summary_table(const std::vector<SpacecraftSummary>& rows);
+std::string summary_json(const std::vector<SpacecraftSummary>& rows);  // one JSON array
 
 }  // namespace ffsim::cli

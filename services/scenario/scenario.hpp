@@ -108,10 +108,13 @@ enum class PredictionModel { hcw, ss_j2, nonlinear_j2 };
 struct Nav {
   FilterKind filter = FilterKind::ekf;
   PredictionModel prediction = PredictionModel::ss_j2;
-  double p0_pos_m = 10.0;                       // initial 1σ relative position per axis
-  double p0_vel_mps = 0.05;                     // initial 1σ relative velocity per axis
-  double p0_range_bias_m = 0.5;                 // initial 1σ of the range-bias state
-  double process_noise_accel_mps2 = 1e-6;       // white acceleration PSD^(1/2)-like 1σ per axis
+  double p0_pos_m = 10.0;        // initial 1σ relative position per axis
+  double p0_vel_mps = 0.05;      // initial 1σ relative velocity per axis
+  double p0_range_bias_m = 0.5;  // initial 1σ of the range-bias state
+  // Unmodelled differential acceleration, 1σ per axis, as a Gauss–Markov process of correlation time τ: the
+  // filter's white-noise PSD is its zero-frequency value q = 2σ²τ (m²/s³).
+  double process_noise_accel_mps2 = 1e-6;
+  double process_noise_tau_s = 600.0;
   double gate_probability = 0.9999;             // chi-square gate (0,1)
   double rereference_inflation = 4.0;           // P multiplier at a chief change (≥ 1)
   std::uint32_t rereference_settle_steps = 30;  // steps of relaxed gating after a chief change

@@ -120,6 +120,7 @@ void read_nav(MapReader& parent, const std::string& key, Nav& out) {
   n.number("p0_vel_mps", out.p0_vel_mps, Range::positive());
   n.number("p0_range_bias_m", out.p0_range_bias_m, Range::positive());
   n.number("process_noise_accel_mps2", out.process_noise_accel_mps2, Range::non_negative());
+  n.number("process_noise_tau_s", out.process_noise_tau_s, Range::positive());
   n.number("gate_probability", out.gate_probability, Range::open(0.0, 1.0));
   n.number("rereference_inflation", out.rereference_inflation, Range::closed(1.0, 1e6));
   n.uint32("rereference_settle_steps", out.rereference_settle_steps, 0, 1000000);
@@ -183,6 +184,7 @@ void emit_nav(YAML::Emitter& e, const Nav& n) {
   kv(e, "p0_vel_mps", n.p0_vel_mps);
   kv(e, "p0_range_bias_m", n.p0_range_bias_m);
   kv(e, "process_noise_accel_mps2", n.process_noise_accel_mps2);
+  kv(e, "process_noise_tau_s", n.process_noise_tau_s);
   kv(e, "gate_probability", n.gate_probability);
   kv(e, "rereference_inflation", n.rereference_inflation);
   kv(e, "rereference_settle_steps", n.rereference_settle_steps);

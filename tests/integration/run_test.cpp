@@ -2,6 +2,7 @@
 // over DDS in this test's private network namespace, and the SQLite archive they leave.
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -68,7 +69,7 @@ TEST(Run, DemoCompletesWithCompleteTables) {
                                (tmp.dir / "runs").string() + " --archive " + archive.string(),
                            tmp.dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("nav_err_rms_m"), std::string::npos) << "summary table";
+  EXPECT_NE(r.output.find("nav_rms_m"), std::string::npos) << "summary table";
   Archive a(archive.string(), {Archive::Mode::read_only});
   const std::int64_t steps = 300, n = 4;
   EXPECT_EQ(count(a, "SELECT COUNT(*) FROM housekeeping"), steps * n);
@@ -148,6 +149,116 @@ TEST(Run, KilledDeputyIsDroppedAndTheRunCompletes) {
   EXPECT_NE(last[1].find("\"id\":3"), std::string::npos) << "dropped " << last[1];
   // After the drop the live set excludes it at every step.
   EXPECT_EQ(count(a, "SELECT COUNT(*) FROM step_status WHERE step > 61 AND live_ids LIKE '%3%'"), 0);
+  // The event table records the scripted kill and the drop.
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM event WHERE kind = 'kill_spacecraft' AND step = 60"), 1);
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM event WHERE kind = 'member_dropped' AND detail LIKE 'sc=3 %'"), 1);
+}
+
+namespace {
+// The demo with its `events:` list replaced.
+fs::path demo_with_events(const fs::path& dir, const std::string& events) {
+  std::ifstream in(demo());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  text = text.substr(0, text.find("\nevents:")) + "\nevents:\n" + events;
+  const auto file = dir / "events.yaml";
+  std::ofstream(file) << text;
+  return file;
+}
+}  // namespace
+
+// Scripted events other than kill (issue 4 item 2): each takes effect at its step and is archived.
+TEST(Run, ScriptedEventsTakeEffectAndAreArchived) {
+  Tmp tmp;
+  const auto scenario = demo_with_events(tmp.dir,
+                                         "  - {step: 20, kind: gnss_off, sc_id: 2}\n"
+                                         "  - {step: 40, kind: gnss_on, sc_id: 2}\n"
+                                         "  - {step: 30, kind: ranging_off, sc_id: 4}\n"
+                                         "  - {step: 50, kind: ranging_on, sc_id: 4}\n"
+                                         "  - {step: 25, kind: ranging_bias_step, sc_id: 3, value: 1.5}\n"
+                                         "  - {step: 10, kind: thruster_scale, sc_id: 2, value: 0.5}\n"
+                                         "  - {step: 10, kind: thruster_stuck, sc_id: 4, value: 0}\n"
+                                         "  - {step: 70, kind: ground_command, text: 'mode 2 safe'}\n");
+  const auto archive = tmp.dir / "e.db";
+  const auto r = run_ffsim("run " + scenario.string() + " --set duration_s=100 --runs-dir " +
+                               (tmp.dir / "runs").string() + " --archive " + archive.string(),
+                           tmp.dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  Archive a(archive.string(), {Archive::Mode::read_only});
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM event WHERE source = 'scenario'"), 8);
+  EXPECT_EQ(count(a,
+                  "SELECT COUNT(*) FROM event WHERE kind = 'ranging_bias_step' AND step = 25 AND "
+                  "detail = 'sc=3 value=1.5'"),
+            1);
+  EXPECT_EQ(
+      count(a, "SELECT COUNT(*) FROM event WHERE kind = 'ground_command' AND detail LIKE '%mode 2 safe%'"),
+      1);
+  // GNSS of sc 2 off for steps 20..39 exactly (NavState k carries the own raw fix of t_k).
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM nav_state WHERE sc_id = 2 AND raw_gnss_valid = 0"), 20);
+  EXPECT_EQ(count(a, "SELECT MIN(step) FROM nav_state WHERE sc_id = 2 AND raw_gnss_valid = 0"), 20);
+  // Ranging of sc 4 off for steps 30..49: no valid link from it there, valid ones around.
+  EXPECT_EQ(count(a,
+                  "SELECT COUNT(*) FROM range_measurement WHERE from_id = 4 AND step BETWEEN 30 AND 49 "
+                  "AND valid = 1"),
+            0);
+  EXPECT_GT(count(a, "SELECT COUNT(*) FROM range_measurement WHERE from_id = 4 AND step >= 50 AND valid = 1"),
+            100);
+  // sc 3's range bias: 0.2 m before step 25, 1.7 m after (mean of range − truth over its links; noise 5 cm).
+  const auto rows = a.query(
+      "SELECT m.step, m.range_m, f.pos_eci_x_m - t.pos_eci_x_m, f.pos_eci_y_m - t.pos_eci_y_m, "
+      "f.pos_eci_z_m - t.pos_eci_z_m FROM range_measurement m "
+      "JOIN truth_state f ON f.sc_id = m.from_id AND f.step = m.step "
+      "JOIN truth_state t ON t.sc_id = m.to_id AND t.step = m.step WHERE m.from_id = 3 AND m.valid = 1",
+      0);
+  double before = 0, after = 0;
+  int nb = 0, na = 0;
+  for (const auto& row : rows.rows) {
+    const double d = std::stod(row[1]) - std::hypot(std::stod(row[2]), std::stod(row[3]), std::stod(row[4]));
+    (std::stoi(row[0]) < 25 ? (++nb, before) : (++na, after)) += d;
+  }
+  ASSERT_GT(nb, 0);
+  ASSERT_GT(na, 0);
+  EXPECT_NEAR(before / nb, 0.2, 0.05);
+  EXPECT_NEAR(after / na, 1.7, 0.05);
+}
+
+// --spacecraft-per-process K: K participants in one process, the same tables as one process each; kill
+// events need one spacecraft per process and are refused otherwise. `ffsim analyze --json` reads the result.
+TEST(Run, SpacecraftPerProcessHostsSeveralParticipants) {
+  Tmp tmp;
+  const auto archive = tmp.dir / "k.db";
+  const auto r = run_ffsim("run " + demo() + " --set duration_s=100 --spacecraft-per-process 2 --runs-dir " +
+                               (tmp.dir / "runs").string() + " --archive " + archive.string(),
+                           tmp.dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  {
+    Archive a(archive.string(), {Archive::Mode::read_only});
+    EXPECT_EQ(count(a, "SELECT COUNT(*) FROM housekeeping"), 400);
+    EXPECT_EQ(count(a, "SELECT COUNT(*) FROM nav_state"), 400);
+    EXPECT_EQ(count(a, "SELECT COUNT(*) FROM range_measurement"), 1200);
+  }
+  bool two_groups = false;
+  for (const auto& e : fs::directory_iterator(tmp.dir / "runs")) {
+    if (e.path().filename().string().starts_with(".")) continue;
+    std::ifstream in(e.path() / "run.json");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    two_groups =
+        ss.str().find("\"sc-1+2\"") != std::string::npos && ss.str().find("\"sc-3+4\"") != std::string::npos;
+  }
+  EXPECT_TRUE(two_groups) << "run.json names the processes sc-1+2 and sc-3+4";
+  const auto an = run_ffsim("analyze --json " + archive.string(), tmp.dir);
+  EXPECT_EQ(an.exit_code, 0) << an.output;
+  EXPECT_NE(an.output.find("\"nees_in_band\""), std::string::npos) << an.output;
+  EXPECT_EQ(run_ffsim("analyze " + (tmp.dir / "none.db").string(), tmp.dir).exit_code, 2);
+
+  const auto kill = demo_with_events(tmp.dir, "  - {step: 5, kind: kill_spacecraft, sc_id: 3}\n");
+  const auto refused = run_ffsim(
+      "run " + kill.string() + " --spacecraft-per-process 2 --runs-dir " + (tmp.dir / "runs2").string(),
+      tmp.dir);
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("kill_spacecraft"), std::string::npos) << refused.output;
 }
 
 // Bad scenario input: a message naming file, line and field; exit code 2; no process started (no run dir).

@@ -43,8 +43,10 @@ class IslRange final : public Measurement<N> {
     return IslRange(obs, noise, bias_index, astro::Vec6::Zero());
   }
   // Link to partner j with relative estimate (x_j, P_j) in the same chief LVLH; J_j at x_own_prior.
+  // partner_cov_scale multiplies P_j (1/(1 − ω) of a covariance-intersection update, relative_navigator.cpp).
   static IslRange to_partner(const RangeObservation& obs, const IslNoise& noise, int bias_index,
-                             const astro::Vec6& x_j, const astro::Mat6& p_j, const StateVec<N>& x_own_prior) {
+                             const astro::Vec6& x_j, const astro::Mat6& p_j, const StateVec<N>& x_own_prior,
+                             double partner_cov_scale = 1.0) {
     IslRange m(obs, noise, bias_index, x_j);
     const auto g = astro::range::range_and_rate(x_j, astro::Vec6(x_own_prior.template head<6>()));
     if (!g) {
@@ -55,7 +57,7 @@ class IslRange final : public Measurement<N> {
     int row = 0;
     if (m.use_range_) jj.row(row++) = g->d_range_d_state1;
     if (m.use_rate_) jj.row(row++) = g->d_rate_d_state1;
-    m.r_ += jj * p_j * jj.transpose();
+    m.r_ += partner_cov_scale * (jj * p_j * jj.transpose());
     return m;
   }
 

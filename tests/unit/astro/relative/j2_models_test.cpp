@@ -1,13 +1,17 @@
 // Tests of astro/relative/vadali_j2.hpp and gim_alfriend.hpp against [Alfriend2010] Ch. 7 (digest
-// seed-001-book-ch6-8.md AC7-6, AC7-7, AC7-9) with a J2 numerical truth (nonlinear.hpp, book Sec. 4.7).
+// seed-001-book-ch6-8.md AC7-6, AC7-7, AC7-9) with a J2 numerical truth (nonlinear.hpp, book Sec. 4.7) and,
+// for the GA Tables 7.1–7.2 case, the book's J2–J5 curvilinear truth (Sec. 7.3.2).
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "astro/elements/brouwer.hpp"
 #include "astro/elements/orbital_elements.hpp"
+#include "astro/force/gravity.hpp"
 #include "astro/frames/lvlh.hpp"
 #include "astro/relative/gim_alfriend.hpp"
 #include "astro/relative/nonlinear.hpp"
@@ -116,28 +120,147 @@ TEST(GimAlfriend, ReducesToYaWithoutJ2AndComposes) {
   EXPECT_LT((*gj.stm(500.0, 500.0) - Mat6::Identity()).cwiseAbs().maxCoeff(), 1e-8);
 }
 
-TEST(GimAlfriend, Table72OneDayVersusJ2Truth) {
-  // AC7-9b: Tables 7.1–7.2 case (e = 0.1, 8500 km), deputy ρ = (250, 0, 500) m, ρ̇ = (0, −2n·250, 0). After
-  // one day the GA osculating prediction is within 2 m and 2 mm/s of the numerical truth (book Figs 7.4–7.5;
-  // our truth is J2-only, the book's J2–J5). The book's GA state is curvilinear: after a day the deputy
-  // is 9.4 km along-track, where Cartesian x differs from the curvilinear radial separation by y²/(2r) ≈ 5 m,
-  // so the truth is mapped to curvilinear (δr, r0·Δθ, r0·asin(z/r1)) before comparing positions (a
-  // first-order STM serves either). Measured: 2.8 m. The book's "< 2 m" is not met exactly; the residual is
-  // of the second-order size (ρ/a)·ρ ≈ 10 m of the 9.4 km separation, so the bound here is 3 m (flagged as
-  // open in the report).
+// LVLH Cartesian relative state → the book's curvilinear one (Sec. 7.3.2, Fig. 7.1): x = r1 − r0 (difference
+// of radii), y = r0·φ (arc along the chief's circle in its orbit plane, φ = atan2(y, r0 + x)), z = r0·ψ (arc
+// normal to it, ψ = asin(z/r1)), and their time derivatives in the chief's LVLH frame.
+Vec6 to_curvilinear(const StateEci& chief, const Vec6& c) {
+  const double r0 = chief.pos_eci_m.norm(), r0d = chief.pos_eci_m.dot(chief.vel_eci_mps) / r0;
+  const double rx = r0 + c(0), rxd = r0d + c(3);
+  const double r1 = std::sqrt(rx * rx + c(1) * c(1) + c(2) * c(2));
+  const double r1d = (rx * rxd + c(1) * c(4) + c(2) * c(5)) / r1;
+  const double phi = std::atan2(c(1), rx), phid = (rx * c(4) - c(1) * rxd) / (rx * rx + c(1) * c(1));
+  const double psi = std::asin(c(2) / r1);
+  const double psid = (c(5) * r1 - c(2) * r1d) / (r1 * std::sqrt(r1 * r1 - c(2) * c(2)));
+  Vec6 o;
+  o << r1 - r0, r0 * phi, r0 * psi, r1d - r0d, r0d * phi + r0 * phid, r0d * psi + r0 * psid;
+  return o;
+}
+
+// The book's truth (Sec. 7.3.2 "Numerical evaluation", stages (i)–(iv)): chief and deputy integrated in ECI
+// with a J2–J5 field (astro/force/gravity.hpp), then chief LVLH (frame rate from the chief's zonal
+// acceleration, (4.98)), then curvilinear. Fixed-step RK4 on the joint 12-state, 2 s steps (≈ 3900 per
+// orbit): halving the step changes the 1-day relative state by < 1 mm.
+class ZonalTruth {
+ public:
+  ZonalTruth(const StateEci& chief, const StateEci& deputy, const EarthConstants& earth) : earth_(earth) {
+    s_ << chief.pos_eci_m, chief.vel_eci_mps, deputy.pos_eci_m, deputy.vel_eci_mps;
+  }
+  Vec6 advance_to(double t_s) {
+    const int n = static_cast<int>(std::ceil((t_s - t_s_) / 2.0));
+    const double h = (t_s - t_s_) / n;
+    for (int k = 0; k < n; ++k) {
+      const V12 k1 = rhs(s_), k2 = rhs(s_ + 0.5 * h * k1), k3 = rhs(s_ + 0.5 * h * k2), k4 = rhs(s_ + h * k3);
+      s_ += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    t_s_ = t_s;
+    const StateEci c{s_.segment<3>(0), s_.segment<3>(3)}, d{s_.segment<3>(6), s_.segment<3>(9)};
+    const Vec3 a = force::zonal_accel(c.pos_eci_m, earth_, 5);
+    return to_curvilinear(c, frames::eci_to_lvlh(c, d, &a));
+  }
+
+ private:
+  using V12 = Eigen::Matrix<double, 12, 1>;
+  Vec3 accel(const Vec3& r) const {
+    return force::two_body_accel(r, earth_.mu_m3ps2) + force::zonal_accel(r, earth_, 5);
+  }
+  V12 rhs(const V12& x) const {
+    V12 d;
+    d << x.segment<3>(3), accel(x.segment<3>(0)), x.segment<3>(9), accel(x.segment<3>(6));
+    return d;
+  }
+  EarthConstants earth_;
+  V12 s_;
+  double t_s_ = 0.0;
+};
+
+struct GaRun {
+  Vec6 err_1day;             // GA − truth at t = 1 day, curvilinear [m, m/s]
+  double max_pos_m = 0.0;    // largest |position component error| over the day (5-min samples)
+  double max_vel_mps = 0.0;  // largest |velocity component error| over the day
+};
+
+// The Table 7.1 chief (osculating) and a deputy at chief + scale·δæ (Table 7.2), one day against ZonalTruth,
+// GA driven by δæ as the book does it (propagate_elements, (7.61)–(7.65) without Σ⁻¹(t0)).
+GaRun run_table72(const GimAlfriendModel& ga, const Vec6& dae, double scale) {
+  const EarthConstants& e = kEgm96;
+  const elements::NonsingularElements c_osc{8500e3, 170 * kDeg, 70 * kDeg, 9.397e-2, 3.420e-2, 45 * kDeg};
+  elements::NonsingularElements d_osc = c_osc;
+  d_osc.a_m += scale * dae(0);
+  d_osc.theta_rad += scale * dae(1);
+  d_osc.i_rad += scale * dae(2);
+  d_osc.q1 += scale * dae(3);
+  d_osc.q2 += scale * dae(4);
+  d_osc.raan_rad += scale * dae(5);
+  ZonalTruth truth(*elements::to_state(c_osc, e.mu_m3ps2), *elements::to_state(d_osc, e.mu_m3ps2), e);
+  GaRun out;
+  for (int k = 1; k <= 288; ++k) {
+    const double t = 300.0 * k;
+    const Vec6 err = *ga.propagate_elements(scale * dae, 0.0, t) - truth.advance_to(t);
+    out.max_pos_m = std::max(out.max_pos_m, err.head<3>().cwiseAbs().maxCoeff());
+    out.max_vel_mps = std::max(out.max_vel_mps, err.tail<3>().cwiseAbs().maxCoeff());
+    if (k == 288) out.err_1day = err;
+  }
+  return out;
+}
+
+// Table 7.2 differential osculating elements [δa δθ δi δq1 δq2 δΩ] (m, rad, –), as printed.
+Vec6 table72_elements() {
+  Vec6 d;
+  d << -103.624, -1.104e-3 * kDeg, 7.076e-4 * kDeg, 4.262e-5, -9.708e-6, 3.227e-3 * kDeg;
+  return d;
+}
+
+TEST(GimAlfriend, Table72OneDayVersusJ2J5Truth) {
+  // AC7-9b, [Alfriend2010] Sec. 7.3.2 "Numerical evaluation", Tables 7.1–7.2, Figs 7.4–7.5: with the book's
+  // truth (J2–J5, curvilinear) and the book's initial conditions (deputy = chief + δæ of Table 7.2), the GA
+  // osculating position error "after one day" is < 2 m and the velocity error < 2 mm/s. Measured at t = 1
+  // day: (0.70, 0.47, 0.22) m and (0.18, 0.97, 0.28) mm/s (norms 0.87 m, 1.03 mm/s), so the book's bounds
+  // are asserted on the norms as printed.
   const ChiefReference c = ga_chief(true);
   const GimAlfriendModel ga(c);
-  const elements::NonsingularElements osc{8500e3, 170 * kDeg, 70 * kDeg, 9.397e-2, 3.420e-2, 45 * kDeg};
-  const StateEci c0 = *elements::to_state(osc, c.earth.mu_m3ps2);
-  const NonlinearJ2Model truth(c0, 0.0, c.earth, 2.0);
-  const double n = std::sqrt(c.earth.mu_m3ps2 / std::pow(8500e3, 3));
-  Vec6 x0;
-  x0 << 250, 0, 500, 0, -2 * n * 250, 0;
-  const Vec6 xt = *truth.propagate(x0, 0.0, 86400.0);
-  const double r0 = truth.chief_at(86400.0).pos_eci_m.norm(), r1 = Vec3(r0 + xt(0), xt(1), xt(2)).norm();
-  const Vec3 curv(r1 - r0, r0 * std::atan2(xt(1), r0 + xt(0)), r0 * std::asin(xt(2) / r1));
-  const Vec6 err = *ga.propagate(x0, 0.0, 86400.0) - xt;
-  EXPECT_LT((ga.propagate(x0, 0.0, 86400.0)->head<3>() - curv).norm(), 3.0);
+  const GaRun run = run_table72(ga, table72_elements(), 1.0);
+  EXPECT_LT(run.err_1day.head<3>().norm(), 2.0);
+  EXPECT_LT(run.err_1day.tail<3>().norm(), 2e-3);
+  // During the day the error oscillates at the orbital rate with a growing envelope; its largest component
+  // is 2.02 m and 2.12 mm/s (near 22–23 h). This residual is second order in the separation (the
+  // deputy drifts 9.4 km along-track; with e = 0.1, θ(λ) and r(θ) are curved on that scale): halving δæ
+  // divides it by 4.2 (J2 modelling errors, first order in δæ, would halve). Bounds: the envelope within
+  // 10 % of the book's 2 m / 2 mm/s (read off Figs 7.4–7.5), and the half-size run below 0.3 of it.
+  EXPECT_LT(run.max_pos_m, 2.2);
+  EXPECT_LT(run.max_vel_mps, 2.3e-3);
+  const GaRun half = run_table72(ga, table72_elements(), 0.5);
+  EXPECT_LT(half.max_pos_m, 0.3 * run.max_pos_m);
+  EXPECT_LT(half.max_vel_mps, 0.3 * run.max_vel_mps);
+}
+
+TEST(GimAlfriend, Table72RelativeStateStmLosesSecondOrderDeltaA) {
+  // The same case through the relative-state STM (7.65): x0 = the exact curvilinear state of the Table 7.2
+  // deputy (it reproduces the table's second row, (250, 0, 500) m and ẏ = −0.403 m/s, to 6 cm and 0.3 mm/s),
+  // mapped by the linear Σ⁻¹(t0). That drops the second-order part of δa (the energy of the 560 m offset and
+  // of its velocity), of size ρ²/a0 = 3.7 cm: measured Δδā = 4.6 cm, asserted < 2ρ²/a0. A δā error drifts
+  // along-track by (3/2)·n·t·Δδā ≈ 4.8 m per day, so the 1-day bound is the book's 2 m plus that drift
+  // (measured: 3.9 m, mostly along-track).
+  const ChiefReference c = ga_chief(true);
+  const GimAlfriendModel ga(c);
+  const EarthConstants& e = c.earth;
+  const elements::NonsingularElements c_osc{8500e3, 170 * kDeg, 70 * kDeg, 9.397e-2, 3.420e-2, 45 * kDeg};
+  const Vec6 dae = table72_elements();
+  const elements::NonsingularElements d_osc{c_osc.a_m + dae(0),   c_osc.theta_rad + dae(1),
+                                            c_osc.i_rad + dae(2), c_osc.q1 + dae(3),
+                                            c_osc.q2 + dae(4),    c_osc.raan_rad + dae(5)};
+  const StateEci c0 = *elements::to_state(c_osc, e.mu_m3ps2), d0 = *elements::to_state(d_osc, e.mu_m3ps2);
+  const Vec3 a0 = force::zonal_accel(c0.pos_eci_m, e, 5);
+  const Vec6 x0 = to_curvilinear(c0, frames::eci_to_lvlh(c0, d0, &a0));
+  EXPECT_LT((x0.head<3>() - Vec3(250, 0, 500)).norm(), 0.1);
+  EXPECT_NEAR(x0(4), -0.403, 5e-4);
+  const double rho = x0.head<3>().norm(), a0_m = c.a_m, n = c.mean_motion_radps();
+  const Vec6 dm_state = ga.element_jacobian(0.0, 0.0)->fullPivLu().solve(x0);
+  const Vec6 dm_elems = ga.mean_to_osculating_jacobian(0.0)->fullPivLu().solve(dae);
+  const double dda = std::abs(dm_state(0) - dm_elems(0));
+  EXPECT_LT(dda, 2.0 * rho * rho / a0_m);
+  ZonalTruth truth(c0, d0, e);
+  const Vec6 err = *ga.propagate(x0, 0.0, 86400.0) - truth.advance_to(86400.0);
+  EXPECT_LT(err.head<3>().norm(), 2.0 + 1.5 * n * 86400.0 * dda);
   EXPECT_LT(err.tail<3>().norm(), 2e-3);
 }
 
