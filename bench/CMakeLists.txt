@@ -1,1 +1,2 @@
 add_subdirectory(astro)
+add_subdirectory(lockstep)

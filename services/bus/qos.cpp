@@ -77,7 +77,10 @@ dds::DomainParticipantQos participant_qos(TransportProfile profile) {
   rtps::IPLocator::setIPv4(meta, address);
   meta.port = 0;
   q.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(meta);
-  q.wire_protocol().default_unicast_locator_list.push_back(meta);
+  // No default unicast locator list: Fast DDS then announces every transport's own (SHM, and UDPv4 on the
+  // whitelisted 127.0.0.1), so user data between ffsim participants goes over shared memory. A UDP-only
+  // list here sent every sample through the loopback socket (measured: the spacecraft's time mostly in
+  // sendto/recvfrom/setsockopt at 16 spacecraft).
   return q;
 }
 

@@ -73,7 +73,7 @@ std::string profiles_xml() {
   x += "        <userTransports><transport_id>ffsim_shm</transport_id>"
        "<transport_id>ffsim_udp_loopback</transport_id></userTransports>\n";
   x += "        <useBuiltinTransports>false</useBuiltinTransports>\n";
-  x += fmt::format("        <defaultUnicastLocatorList>{}</defaultUnicastLocatorList>\n", locator);
+  // no defaultUnicastLocatorList: every transport announces its own (SHM for user data; qos.cpp)
   x += "        <builtin>\n";
   x += fmt::format(
       "          <discovery_config>\n            <leaseDuration>{}</leaseDuration>\n"

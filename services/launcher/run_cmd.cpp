@@ -152,7 +152,9 @@ int run(const RunOptions& o) {
   if (o.multi_host) common.push_back("--multi-host");
   std::vector<std::string> scenario_args = {"--scenario", o.scenario};
   for (const auto& set : o.sets) scenario_args.insert(scenario_args.end(), {"--set", set});
-  const std::string level = spdlog::level::to_string_view(spdlog::get_level()).data();
+  // The children's --log-level takes the option's names; spdlog calls "warn" "warning".
+  std::string level = spdlog::level::to_string_view(spdlog::get_level()).data();
+  if (level == "warning") level = "warn";
 
   const std::atomic<bool>& interrupted = install_stop_signals();
   std::vector<Child> children;
