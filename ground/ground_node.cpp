@@ -15,6 +15,8 @@
 #include <spdlog/spdlog.h>
 
 #include "ground/segment/archive.hpp"
+#include "ground/segment/chief_policy.hpp"
+#include "ground/segment/health.hpp"
 #include "services/bus/endpoint.hpp"
 #include "services/bus/ready.hpp"
 
@@ -269,6 +271,62 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
                                    d.id(), reason)});
     }
   };
+  // What the policies see (formation_snapshot.hpp): the latest telemetry per spacecraft, the drops.
+  std::map<std::uint32_t, std::optional<HousekeepingTm>> latest_hk;
+  std::map<std::uint32_t, std::optional<NavTm>> latest_nav;
+  std::set<std::uint32_t> dropped_ids;
+  std::vector<std::uint32_t> status_live = live;
+  double status_t = 0.0;
+  ffsim::ChiefAssignment chief_in_force = chief;
+  // Decision step k (DESIGN §4, §5): health, then the chief (chief lost → the healthiest spacecraft with the
+  // most fuel, chief_policy.hpp); a decision is effective at k + 1 and is delivered (acknowledged by every
+  // reader, the world among them) before GroundStep(k) lets the world go on.
+  const auto decide = [&](std::uint64_t k) {
+    FormationSnapshot snap;
+    snap.step = k;
+    snap.t_s = static_cast<double>(k) * s.dt_s;
+    snap.formation_id = chief_in_force.formation_id();
+    snap.chief_id = chief_in_force.chief_id();
+    snap.chief_epoch = chief_in_force.epoch();
+    for (const auto& sc : s.spacecraft) {
+      SpacecraftTelemetry tm;
+      tm.sc_id = sc.sc_id;
+      tm.in_live_set = std::find(status_live.begin(), status_live.end(), sc.sc_id) != status_live.end();
+      tm.dropped = dropped_ids.contains(sc.sc_id);
+      {
+        std::lock_guard l(seen_mutex);
+        tm.participant_present = !lost.contains(sc.sc_id);
+      }
+      tm.fuel_initial_kg = sc.fuel_kg;
+      tm.isp_s = sc.isp_s;
+      tm.hk = latest_hk[sc.sc_id];
+      tm.nav = latest_nav[sc.sc_id];
+      snap.spacecraft.push_back(tm);
+    }
+    const HealthReport health = assess_health(snap, HealthConfig{});
+    const ChiefDecision d = decide_chief(snap, health, {ChiefTrigger::automatic, std::nullopt});
+    if (d.outcome == ChiefOutcome::refuse) {
+      spdlog::warn("k={} chief decision refused: {} ({})", k, d.reason, d.detail);
+      archive.insert(ArchiveEvent{k, snap.t_s, "ground", "chief_refused", d.reason + ": " + d.detail});
+    }
+    if (d.outcome != ChiefOutcome::change) return;
+    ffsim::ChiefAssignment a;
+    a.formation_id(snap.formation_id);
+    a.epoch(d.epoch);
+    a.chief_id(d.chief_id);
+    a.reason(d.reason);
+    a.decided_step(k);
+    a.effective_step(k + 1);
+    chief_writer.write(a);
+    archive.insert(a);
+    archive.insert(ArchiveEvent{k, snap.t_s, "ground", "chief_assigned",
+                                fmt::format("epoch={} to={} from={} reason={} ({})", d.epoch, d.chief_id,
+                                            snap.chief_id, d.reason, d.detail)});
+    spdlog::info("k={} chief epoch {} → sc {} ({}: {})", k, d.epoch, d.chief_id, d.reason, d.detail);
+    chief_in_force = a;
+    if (!chief_writer.wait_for_acknowledgments(std::chrono::milliseconds(2000)))
+      spdlog::warn("k={} chief assignment not acknowledged by every reader within 2 s", k);
+  };
   // Highest step received per (table, spacecraft): the run's tail must be in before the ground leaves.
   std::map<std::uint32_t, std::uint64_t> last_hk, last_nav, last_range, last_truth;
   std::vector<std::uint32_t> final_live;
@@ -285,14 +343,42 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
             if constexpr (std::is_same_v<T, ffsim::StepStatus>) {
               summary.last_step = std::max(summary.last_step, x.step());
               archive_step_events(x);
+              for (const auto& d : x.dropped())
+                if (d.kind() == ffsim::KIND_SPACECRAFT) dropped_ids.insert(d.id());
+              status_live = x.live_ids();
+              status_t = x.t();
               if (x.final_step()) {
                 summary.final_step_seen = true;
                 final_live = x.live_ids();
               }
             } else if constexpr (std::is_same_v<T, ffsim::Housekeeping>) {
               note(last_hk, x.sc_id(), x.step());
+              auto& tm = latest_hk[x.sc_id()];
+              if (!tm || tm->step <= x.step()) {
+                tm = HousekeepingTm{x.step(),
+                                    static_cast<SpacecraftMode>(x.mode()),
+                                    x.role() == ffsim::ROLE_CHIEF,
+                                    x.fuel_kg(),
+                                    x.mass_kg(),
+                                    x.dv_used_mps(),
+                                    x.nav_sigma_pos_m(),
+                                    x.chief_id(),
+                                    x.chief_epoch()};
+              }
             } else if constexpr (std::is_same_v<T, ffsim::NavState>) {
               note(last_nav, x.sc_id(), x.step());
+              auto& tm = latest_nav[x.sc_id()];
+              if (!tm || tm->step <= x.step()) {
+                const auto& p = x.rel_pos_lvlh_m();
+                const auto& v = x.rel_vel_lvlh_mps();
+                tm = NavTm{x.step(),
+                           x.t(),
+                           x.rel_valid(),
+                           x.chief_id(),
+                           x.chief_epoch(),
+                           astro::Vec3(p[0], p[1], p[2]),
+                           astro::Vec3(v[0], v[1], v[2])};
+              }
             } else if constexpr (std::is_same_v<T, ffsim::RangeMeasurement>) {
               note(last_range, x.from_id(), x.step());
             } else if constexpr (std::is_same_v<T, ffsim::TruthState>) {
@@ -331,6 +417,8 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
       };
       if (complete()) {
         lock.unlock();
+        drain(std::chrono::milliseconds(0));  // the step's telemetry into the snapshot
+        decide(next_decision);
         ffsim::GroundStep gs;
         gs.step(next_decision);
         gs.ground_session(1);

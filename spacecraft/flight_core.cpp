@@ -90,6 +90,70 @@ std::optional<astro::Vec3> FlightCore::control(const StepInputs& in, const PeerR
   return keeper_.burn_at(in.t_s, ledger_.mass_kg());
 }
 
+namespace {
+const PeerReport* find_peer(std::span<const PeerReport> peers, std::uint32_t id) {
+  for (const auto& p : peers)
+    if (p.sc_id == id) return &p;
+  return nullptr;
+}
+
+// The old chief's state when it is gone (the virtual chief): the state c with eci_to_lvlh(c, new) =
+// x_new/old, by fixed-point iteration from c = new (each pass shrinks the error by ~|ρ|/r ≈ 1e-4).
+astro::StateEci virtual_old_chief(const astro::StateEci& new_chief, const astro::Vec6& new_rel_old) {
+  astro::StateEci c = new_chief;
+  for (int i = 0; i < 4; ++i) {
+    const astro::StateEci d = astro::frames::lvlh_to_eci(c, new_rel_old);
+    c.pos_eci_m += new_chief.pos_eci_m - d.pos_eci_m;
+    c.vel_eci_mps += new_chief.vel_eci_mps - d.vel_eci_mps;
+  }
+  return c;
+}
+}  // namespace
+
+// A higher-epoch ChiefAssignment in force from this step E (issue 5 item 3): re-reference without a cold
+// start, with both estimates at t_(E−1) from the peers' step-(E−1) reports. A deputy maps its estimate into
+// the new chief's frame (RelativeNavigator::rereference); the old chief, now a deputy, starts from its
+// absolute estimate minus the new chief's; the new chief needs no relative estimate. When the old chief is
+// gone, its state at t_(E−1) is the virtual chief rebuilt from the new chief's absolute and relative
+// estimates. Anything missing → a cold start (counted).
+void FlightCore::change_chief(const StepInputs& in) {
+  const std::uint32_t old_chief = last_chief_id_;
+  if (in.chief_id == cfg_.sc_id) {
+    relative_.reset(in.chief_id);
+    return;
+  }
+  const PeerReport* nc = find_peer(in.peers, in.chief_id);
+  if (nc == nullptr || !nc->abs_valid) {
+    relative_.reset(in.chief_id);
+    ++cold_starts_;
+    return;
+  }
+  if (old_chief == cfg_.sc_id) {
+    if (last_abs_ && std::fabs(last_abs_->t_s - nc->t_s) < 1e-6) {
+      relative_.initialize_from_absolute(in.chief_id, nc->t_s, last_abs_->state, last_abs_->cov, nc->abs,
+                                         nc->abs_cov);
+    } else {
+      relative_.reset(in.chief_id);
+      ++cold_starts_;
+    }
+    return;
+  }
+  if (!relative_.initialized() || relative_.chief_id() != old_chief || !nc->rel_valid ||
+      nc->chief_id != old_chief || std::fabs(relative_.time_s() - nc->t_s) > 1e-6) {
+    relative_.reset(in.chief_id);
+    ++cold_starts_;
+    return;
+  }
+  const PeerReport* oc = find_peer(in.peers, old_chief);
+  const astro::StateEci old_abs =
+      oc != nullptr && oc->abs_valid ? oc->abs : virtual_old_chief(nc->abs, nc->rel_lvlh);
+  if (!relative_.rereference(in.chief_id, {in.chief_id, nc->t_s, nc->rel_lvlh, nc->rel_cov}, old_abs,
+                             nc->abs)) {
+    relative_.reset(in.chief_id);
+    ++cold_starts_;
+  }
+}
+
 Result<StepOutputs> FlightCore::step(const StepInputs& in) {
   StepOutputs out;
   const bool is_chief = in.chief_id == cfg_.sc_id;
@@ -109,7 +173,7 @@ Result<StepOutputs> FlightCore::step(const StepInputs& in) {
     if (p.sc_id == in.chief_id) chief = &p;
   std::optional<astro::Vec6> rel_at_chief_t;
   if (!is_chief) {
-    if (relative_.chief_id() != in.chief_id) relative_.reset(in.chief_id);
+    if (last_chief_id_ != 0 && last_chief_id_ != in.chief_id) change_chief(in);
     if (chief != nullptr && last_own_fix_) {
       std::vector<nav::PartnerEstimate> partners;
       std::vector<nav::RangeObservation> to_self;
@@ -140,6 +204,7 @@ Result<StepOutputs> FlightCore::step(const StepInputs& in) {
     }
   }
   last_own_fix_ = in.own.gnss;
+  last_chief_id_ = in.chief_id;
 
   // Formation keeping (deputies): toward the guidance slot, from the chief's estimate + our relative one.
   if (!is_chief && mode_ == Mode::formation_keeping && chief != nullptr && rel_at_chief_t) {
@@ -169,6 +234,7 @@ Result<StepOutputs> FlightCore::step(const StepInputs& in) {
     out.nav.abs_cov = absolute_.covariance();
   }
   out.nav.chief_id = in.chief_id;
+  if (out.nav.abs_valid) last_abs_ = {in.t_s, out.nav.abs, out.nav.abs_cov};
   out.nav.rel_valid = !is_chief && relative_.initialized();
   if (out.nav.rel_valid) {
     out.nav.rel_lvlh = relative_.rel_state_lvlh();

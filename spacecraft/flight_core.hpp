@@ -105,11 +105,13 @@ class FlightCore {
   explicit FlightCore(const scenario::FlightSoftwareConfig& cfg);
   Result<StepOutputs> step(const StepInputs& in);
   std::uint32_t sc_id() const { return cfg_.sc_id; }
+  std::uint32_t relative_cold_starts() const { return cold_starts_; }
 
  private:
   nav::RelativeNavConfig relative_config() const;
   std::optional<astro::Vec3> control(const StepInputs& in, const PeerReport* chief,
                                      const astro::Vec6& rel_at_chief_t);
+  void change_chief(const StepInputs& in);
 
   scenario::FlightSoftwareConfig cfg_;
   astro::EarthConstants earth_;
@@ -120,6 +122,14 @@ class FlightCore {
   Mode mode_ = Mode::formation_keeping;
   std::optional<nav::GnssFix> last_own_fix_;  // own fix of step k−1, differenced with the chief's
   std::uint32_t maneuvers_ = 0;
+  std::uint32_t last_chief_id_ = 0;  // the chief of the previous step (0 before the first)
+  struct AbsoluteAt {
+    double t_s = 0.0;
+    astro::StateEci state;
+    astro::Mat6 cov = astro::Mat6::Zero();
+  };
+  std::optional<AbsoluteAt> last_abs_;  // own absolute estimate as published last step
+  std::uint32_t cold_starts_ = 0;       // chief changes that had to restart the relative filter
   std::uint32_t rejected_ = 0;
   double last_nis_ = 0.0;
 };

@@ -394,7 +394,7 @@ CsvFile ConsoleArchive::write_nav_csv(const CsvOptions& o, const std::string& fi
       put3(r, sigmas(n.rel_cov, 0));
       put3(r, sigmas(n.rel_cov, 3));
     } else {
-      put_empty(r, 32);
+      put_empty(r, 26);  // 6 estimate + 14 truth and error + 6 σ
     }
     r.push_back(n.abs_valid ? "1" : "0");
     if (n.abs_valid) {

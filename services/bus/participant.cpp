@@ -223,6 +223,19 @@ void Participant::record_peer(PeerEvent event, PeerInfo info) {
   {
     std::lock_guard lock(discovery_mutex_);
     if (event == PeerEvent::discovered) {
+      // One identity, one participant (DESIGN §3): a second participant announcing an identity already held
+      // (ours or a live peer's) is an impostor; it keeps no identity, so spoken_by() rejects all it writes.
+      if (info.identity) {
+        bool taken = info.identity == options_.identity;
+        for (const auto& [key, p] : peers_)
+          if (key != info.key && p.identity == info.identity) taken = true;
+        if (taken) {
+          spdlog::warn("participant '{}' announces {}, already held: its samples are treated as foreign",
+                       info.name, format_identity(*info.identity));
+          info.identity.reset();
+        }
+      }
+      if (auto it = peers_.find(info.key); it != peers_.end() && !it->second.identity) info.identity.reset();
       peers_[info.key] = info;
     } else {
       peers_.erase(info.key);

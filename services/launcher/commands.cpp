@@ -8,10 +8,12 @@ void add_astro_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_analyze_command(CLI::App& app);
+void add_console_command(CLI::App& app);
 
 void add_all_commands(CLI::App& app) {
   add_run_command(app);
   add_analyze_command(app);
+  add_console_command(app);
   add_topic_command(app);
   add_astro_command(app);
   add_validate_command(app);

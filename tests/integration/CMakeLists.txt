@@ -2,3 +2,10 @@
 ffsim_add_dds_test(bus_participant_test SOURCES bus_participant_test.cpp DEPS ffsim_bus)
 ffsim_add_dds_test(run_test SOURCES run_test.cpp DEPS ffsim_archive TIMEOUT 900)
 add_dependencies(run_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)
+# `ffsim console` offline commands (archive query, export csv/oem, plot) on the archive of a short demo run.
+ffsim_add_dds_test(console_offline_test SOURCES console_offline_test.cpp
+  DEPS ffsim_console_archive nlohmann_json::nlohmann_json TIMEOUT 600)
+add_dependencies(console_offline_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)
+# Rogue participants spoofing sc_ids with NaN and 1 km-off values during a run: rejected, estimates unmoved.
+ffsim_add_dds_test(spoof_test SOURCES spoof_test.cpp DEPS ffsim_archive ffsim_bus TIMEOUT 300)
+add_dependencies(spoof_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)

@@ -2,6 +2,7 @@
 // over DDS in this test's private network namespace, and the SQLite archive they leave.
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -17,41 +18,20 @@
 #pragma GCC diagnostic ignored "-Wrestrict"
 
 #include "ground/segment/archive.hpp"
+#include "tests/support/test_run.hpp"
 
 namespace fs = std::filesystem;
 using ffsim::ground::Archive;
 
 namespace {
-const std::string kSource = std::getenv("FFSIM_SOURCE_DIR") ? std::getenv("FFSIM_SOURCE_DIR") : ".";
-const std::string kBinary = std::getenv("FFSIM_BINARY_DIR") ? std::getenv("FFSIM_BINARY_DIR") : "build";
+using ffsim::test::Outcome;
+using ffsim::test::run_ffsim;
+const std::string kSource = ffsim::test::source_dir();
 
 struct Tmp {
-  fs::path dir;
-  Tmp() {
-    char name[] = "/tmp/ffsim-run-test-XXXXXX";
-    dir = ::mkdtemp(name);
-  }
-  ~Tmp() { fs::remove_all(dir); }
+  ffsim::test::TempDir temp{"ffsim-run-test"};
+  const fs::path& dir = temp.path();
 };
-
-struct Outcome {
-  int exit_code = -1;
-  std::string output;
-};
-
-// Runs ffsim with arguments; stdout and stderr captured.
-Outcome run_ffsim(const std::string& args, const fs::path& tmp) {
-  const auto log = tmp / "out.txt";
-  const std::string cmd = kBinary + "/bin/ffsim " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  Outcome o;
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  o.output = ss.str();
-  return o;
-}
 
 std::int64_t count(const Archive& a, const std::string& sql) {
   return std::stoll(a.query(sql).rows.at(0).at(0));
@@ -221,6 +201,84 @@ TEST(Run, ScriptedEventsTakeEffectAndAreArchived) {
   ASSERT_GT(na, 0);
   EXPECT_NEAR(before / nb, 0.2, 0.05);
   EXPECT_NEAR(after / na, 1.7, 0.05);
+}
+
+// The chief SIGKILLed mid-run (issue 6 / issue 5 item 3): the ground assigns a new chief within one decision
+// period of the drop (reason "chief lost", effective the step after the decision); the deputies re-reference
+// (their relative estimates continue, about the new chief, with no cold start: σ stays at the re-referenced
+// level, far below the cold-start P0 of 10 m per axis), and the archive records the drop and the assignment.
+TEST(Run, ChiefLostIsReplacedAndTheDeputiesReReference) {
+  Tmp tmp;
+  const auto scenario = demo_with_events(tmp.dir, "  - {step: 100, kind: kill_spacecraft, sc_id: 1}\n");
+  const auto archive = tmp.dir / "c.db";
+  const auto r = run_ffsim("run " + scenario.string() + " --set duration_s=400 --runs-dir " +
+                               (tmp.dir / "runs").string() + " --archive " + archive.string(),
+                           tmp.dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  Archive a(archive.string(), {Archive::Mode::read_only});
+  const auto drop =
+      a.query("SELECT step FROM event WHERE kind = 'member_dropped' AND detail LIKE 'sc=1 %'", 1);
+  ASSERT_EQ(drop.rows.size(), 1u);
+  const std::int64_t drop_step = std::stoll(drop.rows[0][0]);
+  const auto asg = a.query(
+      "SELECT chief_id, reason, decided_step, effective_step FROM chief_assignment WHERE epoch = 2", 1);
+  ASSERT_EQ(asg.rows.size(), 1u) << "a second assignment";
+  const auto new_chief = std::stoi(asg.rows[0][0]);
+  EXPECT_NE(new_chief, 1);
+  EXPECT_EQ(asg.rows[0][1], "chief lost");
+  const std::int64_t decided = std::stoll(asg.rows[0][2]), effective = std::stoll(asg.rows[0][3]);
+  EXPECT_EQ(effective, decided + 1);
+  EXPECT_LE(effective - drop_step, 60 + 1) << "within one decision period (60 steps) of the drop";
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM event WHERE kind = 'chief_assigned'"), 1);
+  // The new chief flies as chief from E on; the other deputies follow it.
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM housekeeping WHERE sc_id = " + std::to_string(new_chief) +
+                         " AND step >= " + std::to_string(effective) + " AND role = 1"),
+            400 - effective);
+  for (int id : {2, 3, 4}) {
+    if (id == new_chief) continue;
+    const std::string sc = std::to_string(id), e = std::to_string(effective);
+    EXPECT_EQ(count(a, "SELECT COUNT(*) FROM nav_state WHERE sc_id = " + sc + " AND step >= " + e +
+                           " AND rel_valid = 1 AND chief_id = " + std::to_string(new_chief)),
+              400 - effective)
+        << "sc " << id << " estimates relative to the new chief at every step from E";
+    const auto sigma =
+        a.query("SELECT nav_sigma_pos_m FROM housekeeping WHERE sc_id = " + sc + " AND step = " + e, 1);
+    ASSERT_EQ(sigma.rows.size(), 1u);
+    EXPECT_LT(std::stod(sigma.rows[0][0]), 5.0) << "sc " << id << ": re-referenced, not restarted (P0 17 m)";
+  }
+  // And the relative estimates about the new chief are right (truth in the new chief's LVLH).
+  const auto end = a.query(
+      "SELECT n.sc_id, n.rel_pos_lvlh_x_m, n.rel_pos_lvlh_y_m, n.rel_pos_lvlh_z_m, "
+      "d.pos_eci_x_m - c.pos_eci_x_m, d.pos_eci_y_m - c.pos_eci_y_m, "
+      "d.pos_eci_z_m - c.pos_eci_z_m FROM nav_state n "
+      "JOIN truth_state d ON d.sc_id = n.sc_id AND d.step = n.step "
+      "JOIN truth_state c ON c.sc_id = n.chief_id AND c.step = n.step "
+      "WHERE n.step = 399 AND n.rel_valid = 1",
+      0);
+  EXPECT_EQ(end.rows.size(), 2u);
+  for (const auto& row : end.rows) {
+    const double est = std::hypot(std::stod(row[1]), std::stod(row[2]), std::stod(row[3]));
+    const double tru = std::hypot(std::stod(row[4]), std::stod(row[5]), std::stod(row[6]));
+    EXPECT_NEAR(est, tru, 1.0) << "sc " << row[0] << ": range to the new chief, estimate vs truth";
+  }
+}
+
+// --realtime R paces the run at R × real time with the barrier kept: 200 s of simulated time at R = 100 take
+// at least 2 s of wall time (a lower bound only: the machine may be slower, never faster), and the tables are
+// complete.
+TEST(Run, RealtimePacingKeepsTheBarrier) {
+  Tmp tmp;
+  const auto archive = tmp.dir / "rt.db";
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = run_ffsim("run " + demo() + " --set duration_s=200 --realtime 100 --runs-dir " +
+                               (tmp.dir / "runs").string() + " --archive " + archive.string(),
+                           tmp.dir);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GE(wall, 2.0);
+  Archive a(archive.string(), {Archive::Mode::read_only});
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM housekeeping"), 800);
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM step_status"), 200);
 }
 
 // --spacecraft-per-process K: K participants in one process, the same tables as one process each; kill
