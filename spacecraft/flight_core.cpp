@@ -1,9 +1,14 @@
 #include "spacecraft/flight_core.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "astro/constants.hpp"
+#include "astro/formation/lvlh_formations.hpp"
 #include "astro/frames/lvlh.hpp"
+#include "astro/relative/ss_j2.hpp"
 
 namespace ffsim::fsw {
 namespace {
@@ -69,8 +74,58 @@ nav::RelativeNavConfig FlightCore::relative_config() const {
   return r;
 }
 
+namespace {
+// The chief's argument of latitude u from its (osculating) absolute estimate: the phase origin of a PCO slot
+// (phase u + α, the §10.5 convention of PcoSlot).
+double argument_of_latitude(const astro::StateEci& s) {
+  const astro::Vec3 h = s.pos_eci_m.cross(s.vel_eci_mps).normalized();
+  astro::Vec3 node = astro::Vec3::UnitZ().cross(h);
+  if (node.norm() < 1e-12) node = astro::Vec3::UnitX();  // equatorial: from the x axis
+  node.normalize();
+  return std::atan2(node.cross(s.pos_eci_m).dot(h), node.dot(s.pos_eci_m));
+}
+}  // namespace
+
+// The alternative law (issue 5 item 4): discrete LQR on the SS-J2 model (Sec. 10.2, (10.23)–(10.25)), an
+// impulse every lqr_period_steps toward the slot's PCO state at the current phase, with a deadband; the
+// gain is computed once, from the chief's first published estimate (SS constants at its radius and
+// inclination).
+std::optional<astro::Vec3> FlightCore::lqr_control(const StepInputs& in, const PeerReport* chief) {
+  const auto period = std::max<std::uint32_t>(1, cfg_.control.lqr_period_steps);
+  if (in.k % period != 0 || !relative_.initialized()) return std::nullopt;
+  if (relative_.diagnostics().sigma_vel_mps > 1e-3) return std::nullopt;  // as the GVE law: converged only
+  const double r = chief->abs.pos_eci_m.norm();
+  const double n = std::sqrt(earth_.mu_m3ps2 / (r * r * r));
+  if (!dlqr_) {
+    const astro::Vec3 h = chief->abs.pos_eci_m.cross(chief->abs.vel_eci_mps);
+    const double inc = std::acos(std::clamp(h.z() / h.norm(), -1.0, 1.0));
+    control::DlqrConfig c;
+    c.sample_s = period * cfg_.dt_s;
+    c.no_radial = true;
+    c.Q = Eigen::MatrixXd::Zero(6, 6);
+    c.Q.diagonal() << Eigen::Vector3d::Constant(cfg_.control.lqr_q_pos),
+        Eigen::Vector3d::Constant(cfg_.control.lqr_q_vel);
+    c.R = Eigen::MatrixXd::Identity(2, 2) * cfg_.control.lqr_r;
+    c.deadband_m = cfg_.control.deadband_m;
+    c.thruster = {cfg_.max_thrust_n, cfg_.min_impulse_bit_ns, cfg_.isp_s};
+    auto k = control::DlqrKeeper::create(
+        astro::relative::ss_system_matrix(astro::relative::ss_constants(r, inc, earth_)), c);
+    if (!k) return std::nullopt;
+    dlqr_ = std::move(*k);
+  }
+  // The chief's phase at t_k: its estimate is of t_(k−1).
+  const double u = argument_of_latitude(chief->abs) + n * (in.t_s - chief->t_s);
+  const double alpha = in.guidance.alpha0_rad + in.guidance.alpha_dot_radps * (in.t_s - in.guidance.ref_t_s);
+  const astro::Vec6 ref = astro::formation::pco_lvlh(in.guidance.rho_m, u + alpha, n);
+  return dlqr_->command(relative_.rel_state_lvlh(), ref, ledger_.mass_kg());
+}
+
 std::optional<astro::Vec3> FlightCore::control(const StepInputs& in, const PeerReport* chief,
                                                const astro::Vec6& rel_at_chief_t) {
+  if (cfg_.control.enabled && cfg_.control.law == scenario::ControlLaw::lqr && !in.guidance.at_reference &&
+      cfg_.formation.geometry == scenario::Geometry::pco) {
+    return lqr_control(in, chief);
+  }
   if (!cfg_.control.enabled || cfg_.control.law != scenario::ControlLaw::gve || in.guidance.at_reference ||
       cfg_.formation.geometry != scenario::Geometry::pco) {
     return std::nullopt;  // the chief, or a slot the two-impulse law does not cover here

@@ -13,6 +13,7 @@
 #include "astro/types.hpp"
 #include "services/scenario/scenario.hpp"
 #include "spacecraft/control/gve_impulsive.hpp"
+#include "spacecraft/control/lqr.hpp"
 #include "spacecraft/control/thruster.hpp"
 #include "spacecraft/nav/absolute_filter.hpp"
 #include "spacecraft/nav/relative_navigator.hpp"
@@ -111,6 +112,7 @@ class FlightCore {
   nav::RelativeNavConfig relative_config() const;
   std::optional<astro::Vec3> control(const StepInputs& in, const PeerReport* chief,
                                      const astro::Vec6& rel_at_chief_t);
+  std::optional<astro::Vec3> lqr_control(const StepInputs& in, const PeerReport* chief);
   void change_chief(const StepInputs& in);
 
   scenario::FlightSoftwareConfig cfg_;
@@ -118,6 +120,7 @@ class FlightCore {
   nav::AbsoluteFilter absolute_;
   nav::RelativeNavigator relative_;
   control::TwoImpulseKeeper keeper_;
+  std::optional<control::DlqrKeeper> dlqr_;  // control.law lqr: built at the first decision
   control::DeltaVLedger ledger_;
   Mode mode_ = Mode::formation_keeping;
   std::optional<nav::GnssFix> last_own_fix_;  // own fix of step k−1, differenced with the chief's

@@ -1,18 +1,20 @@
-// Navigation accuracy of the demo from the archive (issue 5, Done when): estimate vs truth over the last half
-// orbit, mean over seeds 1–5 and the three deputies, for ranging on (EKF), ranging off (EKF) and ranging on
-// (UKF). Each configuration is a real `ffsim run` (world, four spacecraft, ground) read back with
-// `ffsim analyze --json` (services/launcher/run_summary.hpp). The table is printed for the record.
-// Criteria: LOS-to-chief RMS with ranging ≤ 1/3 of without; relative-state NEES inside its 95 % χ²(6) band on
-// ≥ 90 % of steps; UKF position RMS ≤ 1.1 × EKF. The 3D position ratio (ranging on/off) is asserted ≤ 0.85
-// as a regression guard: the issue asks 0.6, which this filter does not reach yet (measured ≈ 0.8: ranging
-// to the chief fixes the line of sight only; partner links add little under covariance intersection).
+// Navigation accuracy and formation keeping of the demo from the archive (issue 5, Done when): estimate vs
+// truth over the last half orbit, mean over seeds 1–5 and the three deputies, for ranging on (EKF), ranging
+// off (EKF) and ranging on (UKF). Each configuration is a real `ffsim run` (world, four spacecraft, ground)
+// read back with `ffsim analyze --json` (services/launcher/run_summary.hpp). The table is printed for the
+// record. Criteria: LOS-to-chief RMS with ranging ≤ 1/3 of without; relative-state NEES inside its 95 % χ²(6)
+// band on ≥ 90 % of steps; UKF position RMS ≤ 1.1 × EKF. The 3D position ratio (ranging on/off) is asserted ≤
+// 0.85 as a regression guard: the issue asks 0.6, which this filter does not reach yet (measured ≈ 0.8:
+// ranging to the chief fixes the line of sight only; partner links add little under covariance intersection).
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -102,4 +104,52 @@ TEST(NavAccuracy, DemoRangingEkfUkf) {
   EXPECT_GE(on.nees_in_band, 0.9);
   EXPECT_GE(ukf.nees_in_band, 0.9);
   EXPECT_LE(ukf.pos_rms_m, 1.1 * on.pos_rms_m);
+}
+
+namespace {
+// One run of the demo over 5 orbits at dt = 10 s, read back with `ffsim analyze --json`.
+nlohmann::json five_orbits(const fs::path& tmp, const std::string& name, const std::string& sets) {
+  const auto archive = tmp / (name + ".db");
+  int code = -1;
+  const auto log = sh(kBinary + "/bin/ffsim run " + kSource + "/scenarios/demo.yaml --set dt_s=10 --set " +
+                          "duration_orbits=5 " + sets + " --runs-dir " + (tmp / "runs").string() +
+                          " --archive " + archive.string() + " 2>&1",
+                      code);
+  EXPECT_EQ(code, 0) << log;
+  const auto out = sh(kBinary + "/bin/ffsim analyze --json " + archive.string(), code);
+  EXPECT_EQ(code, 0) << out;
+  return nlohmann::json::parse(out);
+}
+}  // namespace
+
+// Formation keeping over 5 orbits of the demo (issue 5, Done when): after the first orbit every deputy stays
+// within 50 m of its slot, and with the two-impulse law its cross-track Δv per orbit is within 25 % of book
+// (10.47), 3πρJn₀ sin²i₀ |cos α(0)| with J = J2 (R_e/a)² (4.78 mm/s at α(0) = 0, half that at 120° and 240°).
+// The DLQR law keeps the same 50 m; both laws' Δv are printed side by side.
+TEST(FormationKeeping, FiveOrbitsGveAndLqr) {
+  Tmp tmp;
+  const auto gve = five_orbits(tmp.dir, "gve", "");
+  const auto lqr = five_orbits(tmp.dir, "lqr", "--set control.law=lqr");
+  const double mu = 3.986004415e14, re = 6378136.3, j2 = 1.0826267e-3;  // EGM96 constants of the demo
+  const double a = 6878137.0, inc = 97.4 * M_PI / 180.0, rho = 500.0;
+  const double n = std::sqrt(mu / (a * a * a)), jn = j2 * (re / a) * (re / a);
+  const std::map<int, double> alpha0_deg = {{2, 0.0}, {3, 120.0}, {4, 240.0}};
+  std::printf(
+      "sc   GVE dv_l2 mm/s  GVE cross-track mm/s/orbit (book)  GVE max err m   LQR dv_l2 mm/s  LQR max err "
+      "m\n");
+  for (std::size_t i = 0; i < gve.size(); ++i) {
+    const int id = gve[i]["sc_id"].get<int>();
+    if (!alpha0_deg.contains(id)) continue;
+    const double book = 3.0 * M_PI * rho * jn * n * std::pow(std::sin(inc), 2) *
+                        std::fabs(std::cos(alpha0_deg.at(id) * M_PI / 180.0));
+    const double dvz = gve[i]["dv_cross_track_per_orbit_mps"].get<double>();
+    const double gmax = gve[i]["formation_error_max_after_first_orbit_m"].get<double>();
+    const double lmax = lqr[i]["formation_error_max_after_first_orbit_m"].get<double>();
+    std::printf("%2d   %14.2f  %14.3f (%5.3f)              %13.1f   %14.2f  %13.1f\n", id,
+                1e3 * gve[i]["dv_used_mps"].get<double>(), 1e3 * dvz, 1e3 * book, gmax,
+                1e3 * lqr[i]["dv_used_mps"].get<double>(), lmax);
+    EXPECT_LE(gmax, 50.0) << "sc " << id << " GVE";
+    EXPECT_LE(lmax, 50.0) << "sc " << id << " LQR";
+    EXPECT_NEAR(dvz, book, 0.25 * book) << "sc " << id << " cross-track Δv per orbit vs (10.47)";
+  }
 }
