@@ -8,6 +8,7 @@ list(APPEND FFSIM_ASTRO_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/relative/ss_drag.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/relative/vadali_j2.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/relative/gim_alfriend.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/relative/zonal_truth.cpp
 )
 list(APPEND FFSIM_ASTRO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/range/range.cpp)
 list(APPEND FFSIM_ASTRO_SOURCES

@@ -10,8 +10,10 @@
 #include "astro/formation/element_formations.hpp"
 #include "astro/frames/lvlh.hpp"
 #include "astro/relative/cw.hpp"
+#include "astro/relative/gim_alfriend.hpp"
 #include "astro/relative/nonlinear.hpp"
 #include "astro/relative/vadali_j2.hpp"
+#include "astro/relative/zonal_truth.hpp"
 #include "services/validate/validation.hpp"
 
 namespace ffsim::validation {
@@ -163,6 +165,39 @@ std::vector<Row> ch7_vadali() {
   };
 }
 
+// Tables 7.1–7.2 (digest seed-001-book-ch6-8.md AC7-9b); unit test GimAlfriend.Table72OneDayVersusJ2J5Truth
+// in tests/unit/astro/relative/j2_models_test.cpp, through the same code (astro/relative/zonal_truth.hpp).
+// Chief: Table 7.1 (osculating; Brouwer mean for the model). Deputy: chief + δæ of Table 7.2. GA driven by δæ
+// (propagate_elements) against the book's J2–J5 curvilinear truth, 5-min samples over one day.
+// The book gives bounds, not values: after one day the position error is below 2 m and the velocity error
+// below 2 mm/s (Sec. 7.3.2). Those rows are published 0 (a perfect model) with the bound as the absolute
+// tolerance. The peaks over the day are read off Figs 7.4–7.5 (about 2 m, 2 mm/s) and bounded as in the unit
+// test (2.2 m, 2.3 mm/s).
+std::vector<Row> ch7_ga() {
+  const std::string s = "[Alfriend2010] Sec. 7.3.2, Tables 7.1–7.2, AC7-9b";
+  const std::string sf = "[Alfriend2010] Figs 7.4–7.5 (envelope)";
+  const elements::NonsingularElements chief_osc{8500e3, 170 * kDeg, 70 * kDeg, 9.397e-2, 3.420e-2, 45 * kDeg};
+  Vec6 dae;  // [δa δθ δi δq1 δq2 δΩ], m, rad, –
+  dae << -103.624, -1.104e-3 * kDeg, 7.076e-4 * kDeg, 4.262e-5, -9.708e-6, 3.227e-3 * kDeg;
+  const auto chief = relative::mean_chief_reference(chief_osc, kEgm96);
+  const double nan = std::nan("");
+  Result<relative::ElementDrivenErrors> run = make_error(ErrorCode::invalid_argument, "no chief");
+  if (chief) {
+    const relative::GimAlfriendModel ga(*chief);
+    run = relative::ga_elements_vs_zonal_truth(ga, chief_osc, dae, kEgm96, 86400.0, 300.0);
+  }
+  return {
+      abs_row("GA − truth, position error norm at 1 day (book: < 2 m)", "m", s, 0.0,
+              run ? run->final_error.head<3>().norm() : nan, 2.0),
+      abs_row("GA − truth, velocity error norm at 1 day (book: < 2 mm/s)", "mm/s", s, 0.0,
+              run ? run->final_error.tail<3>().norm() * 1e3 : nan, 2.0),
+      abs_row("peak |position error component| over the day (≈ 2 m)", "m", sf, 0.0,
+              run ? run->max_pos_m : nan, 2.2),
+      abs_row("peak |velocity error component| over the day (≈ 2 mm/s)", "mm/s", sf, 0.0,
+              run ? run->max_vel_mps * 1e3 : nan, 2.3),
+  };
+}
+
 }  // namespace
 
 FFSIM_VALIDATION_CASE("ch2-j2", "J2 secular rates and the Δv to cancel them ([Alfriend2010] Ex 2.2, 2.3)",
@@ -173,6 +208,9 @@ FFSIM_VALIDATION_CASE("ch5-cw", "CW bounded motion and two-impulse rendezvous ([
                       ch5_cw);
 FFSIM_VALIDATION_CASE("ch7-vadali", "Vadali's J2 model vs a J2 truth, 15 orbits ([Alfriend2010] Ex 7.3, 7.4)",
                       ch7_vadali);
+FFSIM_VALIDATION_CASE("ch7-ga",
+                      "Gim–Alfriend STM vs a J2–J5 truth, 1 day ([Alfriend2010] Sec. 7.3, Tables 7.1, 7.2)",
+                      ch7_ga);
 FFSIM_VALIDATION_CASE("ch8-no-drift",
                       "No-drift and J2-invariant conditions ([Alfriend2010] 8.14, 8.15, 7.140)",
                       ch8_no_drift);

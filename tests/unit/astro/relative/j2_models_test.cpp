@@ -1,15 +1,14 @@
 // Tests of astro/relative/vadali_j2.hpp and gim_alfriend.hpp against [Alfriend2010] Ch. 7 (digest
 // seed-001-book-ch6-8.md AC7-6, AC7-7, AC7-9) with a J2 numerical truth (nonlinear.hpp, book Sec. 4.7) and,
-// for the GA Tables 7.1–7.2 case, the book's J2–J5 curvilinear truth (Sec. 7.3.2).
+// for the GA Tables 7.1–7.2 case, the book's J2–J5 curvilinear truth (Sec. 7.3.2,
+// astro/relative/zonal_truth.hpp).
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "astro/elements/brouwer.hpp"
 #include "astro/elements/orbital_elements.hpp"
 #include "astro/force/gravity.hpp"
 #include "astro/frames/lvlh.hpp"
@@ -17,6 +16,7 @@
 #include "astro/relative/nonlinear.hpp"
 #include "astro/relative/vadali_j2.hpp"
 #include "astro/relative/ya.hpp"
+#include "astro/relative/zonal_truth.hpp"
 
 namespace ffsim::astro::relative {
 namespace {
@@ -87,22 +87,22 @@ TEST(VadaliJ2, Examples73And74VersusJ2Truth) {
   }
 }
 
+// Table 7.1 chief (osculating nonsingular elements [a θ i q1 q2 Ω]) and Table 7.2 differential osculating
+// elements [δa δθ δi δq1 δq2 δΩ] (m, rad, –), as printed (`ffsim validate ch7-ga` uses the same values).
+const elements::NonsingularElements kTable71Chief{8500e3,   170 * kDeg, 70 * kDeg,
+                                                  9.397e-2, 3.420e-2,   45 * kDeg};
+Vec6 table72_elements() {
+  Vec6 d;
+  d << -103.624, -1.104e-3 * kDeg, 7.076e-4 * kDeg, 4.262e-5, -9.708e-6, 3.227e-3 * kDeg;
+  return d;
+}
+
 ChiefReference ga_chief(bool j2) {
-  // Table 7.1 chief, osculating → mean with App. E (astro/elements/brouwer.hpp).
+  // Table 7.1 chief, osculating → mean with App. E (zonal_truth.hpp mean_chief_reference; J2 = 0: mean =
+  // osc).
   EarthConstants e = kEgm96;
   if (!j2) e.j[2] = 0.0;
-  const elements::NonsingularElements osc{8500e3, 170 * kDeg, 70 * kDeg, 9.397e-2, 3.420e-2, 45 * kDeg};
-  const auto mean = j2 ? *elements::osculating_to_mean(osc, e) : osc;
-  const auto ce = *elements::to_classical(mean);
-  ChiefReference c;
-  c.a_m = ce.a_m;
-  c.e = ce.e;
-  c.i_rad = ce.i_rad;
-  c.raan_rad = ce.raan_rad;
-  c.argp_rad = ce.argp_rad;
-  c.mean_anomaly_rad = ce.mean_anomaly_rad;
-  c.earth = e;
-  return c;
+  return *mean_chief_reference(kTable71Chief, e);
 }
 
 TEST(GimAlfriend, ReducesToYaWithoutJ2AndComposes) {
@@ -120,94 +120,11 @@ TEST(GimAlfriend, ReducesToYaWithoutJ2AndComposes) {
   EXPECT_LT((*gj.stm(500.0, 500.0) - Mat6::Identity()).cwiseAbs().maxCoeff(), 1e-8);
 }
 
-// LVLH Cartesian relative state → the book's curvilinear one (Sec. 7.3.2, Fig. 7.1): x = r1 − r0 (difference
-// of radii), y = r0·φ (arc along the chief's circle in its orbit plane, φ = atan2(y, r0 + x)), z = r0·ψ (arc
-// normal to it, ψ = asin(z/r1)), and their time derivatives in the chief's LVLH frame.
-Vec6 to_curvilinear(const StateEci& chief, const Vec6& c) {
-  const double r0 = chief.pos_eci_m.norm(), r0d = chief.pos_eci_m.dot(chief.vel_eci_mps) / r0;
-  const double rx = r0 + c(0), rxd = r0d + c(3);
-  const double r1 = std::sqrt(rx * rx + c(1) * c(1) + c(2) * c(2));
-  const double r1d = (rx * rxd + c(1) * c(4) + c(2) * c(5)) / r1;
-  const double phi = std::atan2(c(1), rx), phid = (rx * c(4) - c(1) * rxd) / (rx * rx + c(1) * c(1));
-  const double psi = std::asin(c(2) / r1);
-  const double psid = (c(5) * r1 - c(2) * r1d) / (r1 * std::sqrt(r1 * r1 - c(2) * c(2)));
-  Vec6 o;
-  o << r1 - r0, r0 * phi, r0 * psi, r1d - r0d, r0d * phi + r0 * phid, r0d * psi + r0 * psid;
-  return o;
-}
-
-// The book's truth (Sec. 7.3.2 "Numerical evaluation", stages (i)–(iv)): chief and deputy integrated in ECI
-// with a J2–J5 field (astro/force/gravity.hpp), then chief LVLH (frame rate from the chief's zonal
-// acceleration, (4.98)), then curvilinear. Fixed-step RK4 on the joint 12-state, 2 s steps (≈ 3900 per
-// orbit): halving the step changes the 1-day relative state by < 1 mm.
-class ZonalTruth {
- public:
-  ZonalTruth(const StateEci& chief, const StateEci& deputy, const EarthConstants& earth) : earth_(earth) {
-    s_ << chief.pos_eci_m, chief.vel_eci_mps, deputy.pos_eci_m, deputy.vel_eci_mps;
-  }
-  Vec6 advance_to(double t_s) {
-    const int n = static_cast<int>(std::ceil((t_s - t_s_) / 2.0));
-    const double h = (t_s - t_s_) / n;
-    for (int k = 0; k < n; ++k) {
-      const V12 k1 = rhs(s_), k2 = rhs(s_ + 0.5 * h * k1), k3 = rhs(s_ + 0.5 * h * k2), k4 = rhs(s_ + h * k3);
-      s_ += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-    }
-    t_s_ = t_s;
-    const StateEci c{s_.segment<3>(0), s_.segment<3>(3)}, d{s_.segment<3>(6), s_.segment<3>(9)};
-    const Vec3 a = force::zonal_accel(c.pos_eci_m, earth_, 5);
-    return to_curvilinear(c, frames::eci_to_lvlh(c, d, &a));
-  }
-
- private:
-  using V12 = Eigen::Matrix<double, 12, 1>;
-  Vec3 accel(const Vec3& r) const {
-    return force::two_body_accel(r, earth_.mu_m3ps2) + force::zonal_accel(r, earth_, 5);
-  }
-  V12 rhs(const V12& x) const {
-    V12 d;
-    d << x.segment<3>(3), accel(x.segment<3>(0)), x.segment<3>(9), accel(x.segment<3>(6));
-    return d;
-  }
-  EarthConstants earth_;
-  V12 s_;
-  double t_s_ = 0.0;
-};
-
-struct GaRun {
-  Vec6 err_1day;             // GA − truth at t = 1 day, curvilinear [m, m/s]
-  double max_pos_m = 0.0;    // largest |position component error| over the day (5-min samples)
-  double max_vel_mps = 0.0;  // largest |velocity component error| over the day
-};
-
-// The Table 7.1 chief (osculating) and a deputy at chief + scale·δæ (Table 7.2), one day against ZonalTruth,
-// GA driven by δæ as the book does it (propagate_elements, (7.61)–(7.65) without Σ⁻¹(t0)).
-GaRun run_table72(const GimAlfriendModel& ga, const Vec6& dae, double scale) {
-  const EarthConstants& e = kEgm96;
-  const elements::NonsingularElements c_osc{8500e3, 170 * kDeg, 70 * kDeg, 9.397e-2, 3.420e-2, 45 * kDeg};
-  elements::NonsingularElements d_osc = c_osc;
-  d_osc.a_m += scale * dae(0);
-  d_osc.theta_rad += scale * dae(1);
-  d_osc.i_rad += scale * dae(2);
-  d_osc.q1 += scale * dae(3);
-  d_osc.q2 += scale * dae(4);
-  d_osc.raan_rad += scale * dae(5);
-  ZonalTruth truth(*elements::to_state(c_osc, e.mu_m3ps2), *elements::to_state(d_osc, e.mu_m3ps2), e);
-  GaRun out;
-  for (int k = 1; k <= 288; ++k) {
-    const double t = 300.0 * k;
-    const Vec6 err = *ga.propagate_elements(scale * dae, 0.0, t) - truth.advance_to(t);
-    out.max_pos_m = std::max(out.max_pos_m, err.head<3>().cwiseAbs().maxCoeff());
-    out.max_vel_mps = std::max(out.max_vel_mps, err.tail<3>().cwiseAbs().maxCoeff());
-    if (k == 288) out.err_1day = err;
-  }
-  return out;
-}
-
-// Table 7.2 differential osculating elements [δa δθ δi δq1 δq2 δΩ] (m, rad, –), as printed.
-Vec6 table72_elements() {
-  Vec6 d;
-  d << -103.624, -1.104e-3 * kDeg, 7.076e-4 * kDeg, 4.262e-5, -9.708e-6, 3.227e-3 * kDeg;
-  return d;
+// The Table 7.1 chief and a deputy at chief + scale·δæ (Table 7.2), one day (5-min samples) against the
+// book's J2–J5 curvilinear truth, GA driven by δæ (astro/relative/zonal_truth.hpp, shared with `ffsim
+// validate ch7-ga`).
+ElementDrivenErrors run_table72(const GimAlfriendModel& ga, const Vec6& dae, double scale) {
+  return *ga_elements_vs_zonal_truth(ga, kTable71Chief, scale * dae, kEgm96, 86400.0, 300.0);
 }
 
 TEST(GimAlfriend, Table72OneDayVersusJ2J5Truth) {
@@ -218,9 +135,9 @@ TEST(GimAlfriend, Table72OneDayVersusJ2J5Truth) {
   // are asserted on the norms as printed.
   const ChiefReference c = ga_chief(true);
   const GimAlfriendModel ga(c);
-  const GaRun run = run_table72(ga, table72_elements(), 1.0);
-  EXPECT_LT(run.err_1day.head<3>().norm(), 2.0);
-  EXPECT_LT(run.err_1day.tail<3>().norm(), 2e-3);
+  const ElementDrivenErrors run = run_table72(ga, table72_elements(), 1.0);
+  EXPECT_LT(run.final_error.head<3>().norm(), 2.0);
+  EXPECT_LT(run.final_error.tail<3>().norm(), 2e-3);
   // During the day the error oscillates at the orbital rate with a growing envelope; its largest component
   // is 2.02 m and 2.12 mm/s (near 22–23 h). This residual is second order in the separation (the
   // deputy drifts 9.4 km along-track; with e = 0.1, θ(λ) and r(θ) are curved on that scale): halving δæ
@@ -228,7 +145,7 @@ TEST(GimAlfriend, Table72OneDayVersusJ2J5Truth) {
   // 10 % of the book's 2 m / 2 mm/s (read off Figs 7.4–7.5), and the half-size run below 0.3 of it.
   EXPECT_LT(run.max_pos_m, 2.2);
   EXPECT_LT(run.max_vel_mps, 2.3e-3);
-  const GaRun half = run_table72(ga, table72_elements(), 0.5);
+  const ElementDrivenErrors half = run_table72(ga, table72_elements(), 0.5);
   EXPECT_LT(half.max_pos_m, 0.3 * run.max_pos_m);
   EXPECT_LT(half.max_vel_mps, 0.3 * run.max_vel_mps);
 }
@@ -243,14 +160,14 @@ TEST(GimAlfriend, Table72RelativeStateStmLosesSecondOrderDeltaA) {
   const ChiefReference c = ga_chief(true);
   const GimAlfriendModel ga(c);
   const EarthConstants& e = c.earth;
-  const elements::NonsingularElements c_osc{8500e3, 170 * kDeg, 70 * kDeg, 9.397e-2, 3.420e-2, 45 * kDeg};
+  const elements::NonsingularElements& c_osc = kTable71Chief;
   const Vec6 dae = table72_elements();
   const elements::NonsingularElements d_osc{c_osc.a_m + dae(0),   c_osc.theta_rad + dae(1),
                                             c_osc.i_rad + dae(2), c_osc.q1 + dae(3),
                                             c_osc.q2 + dae(4),    c_osc.raan_rad + dae(5)};
   const StateEci c0 = *elements::to_state(c_osc, e.mu_m3ps2), d0 = *elements::to_state(d_osc, e.mu_m3ps2);
   const Vec3 a0 = force::zonal_accel(c0.pos_eci_m, e, 5);
-  const Vec6 x0 = to_curvilinear(c0, frames::eci_to_lvlh(c0, d0, &a0));
+  const Vec6 x0 = lvlh_to_curvilinear(c0, frames::eci_to_lvlh(c0, d0, &a0));
   EXPECT_LT((x0.head<3>() - Vec3(250, 0, 500)).norm(), 0.1);
   EXPECT_NEAR(x0(4), -0.403, 5e-4);
   const double rho = x0.head<3>().norm(), a0_m = c.a_m, n = c.mean_motion_radps();
@@ -258,7 +175,7 @@ TEST(GimAlfriend, Table72RelativeStateStmLosesSecondOrderDeltaA) {
   const Vec6 dm_elems = ga.mean_to_osculating_jacobian(0.0)->fullPivLu().solve(dae);
   const double dda = std::abs(dm_state(0) - dm_elems(0));
   EXPECT_LT(dda, 2.0 * rho * rho / a0_m);
-  ZonalTruth truth(c0, d0, e);
+  ZonalCurvilinearTruth truth(c0, d0, e);
   const Vec6 err = *ga.propagate(x0, 0.0, 86400.0) - truth.advance_to(86400.0);
   EXPECT_LT(err.head<3>().norm(), 2.0 + 1.5 * n * 86400.0 * dda);
   EXPECT_LT(err.tail<3>().norm(), 2e-3);
