@@ -3,8 +3,6 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Dense>
-
 #include "astro/relative/nonlinear.hpp"
 #include "spacecraft/nav/filters/process_noise.hpp"
 
@@ -217,48 +215,28 @@ void RelativeNavigator::fuse_link(const RangeObservation& r, const IslNoise& noi
     ++s.skipped;
     return;
   }
-  // j's estimate is correlated with ours by an unknown amount (both difference the chief's fix, and j fused
-  // links to us): treated as independent, the two filters feed each other's information back every step and
-  // become overconfident without bound (measured: NEES ~ 5e4 with four spacecraft). Covariance intersection
-  // is consistent for any correlation: the joint error covariance is bounded by diag(P/ω, P_j/(1 − ω)), so
-  // the update runs on P/ω with R + J_j P_j J_jᵀ/(1 − ω) [Julier1997]. ω is picked from a grid to minimise
-  // Σ P⁺_ii/P_ii; the link is skipped when no ω leaves every variance at or below its prior (it carries no
-  // information the chief link and the fixes have not already given).
+  // j's estimate is correlated with ours by an unknown amount (both difference the chief's fix, and j fuses
+  // links to us): fused as independent, the deputies fed each other's information back every step and became
+  // overconfident without bound (measured: NEES ~ 5e4 with four spacecraft). So a partner link is fused only
+  // from a better-informed partner — our variance along the link at least kPartnerAdvantage × j's share
+  // J_j P_j J_jᵀ — and with that share counted kPartnerAdvantage times in R. Two deputies can then never both
+  // fuse a link along the same direction (each would need to be the better informed), which breaks the
+  // feedback loop, and repeated fusion stops at our variance ≥ j's share: the own estimate cannot become more
+  // certain along the link than the partner it leans on.
+  constexpr double kPartnerAdvantage = 2.0;
   const RelVec x = state();
-  const RelMat p = covariance();
-  auto link = [&](double omega) {
-    return IslRange<kRelStates>::to_partner(r, noise, bias_index, pj->rel_lvlh, pj->rel_cov, x,
-                                            1.0 / (1.0 - omega));
-  };
-  double best_omega = 0.0, best_score = std::numeric_limits<double>::infinity();
-  for (const double omega : {0.5, 0.7, 0.8, 0.9, 0.95, 0.98, 0.99}) {
-    const auto m = link(omega);
-    const auto h = m.jacobian(x);
-    if (!h.allFinite() || !m.noise().allFinite()) {
-      best_omega = 0.5;  // not evaluable: the update below screens and counts it
-      break;
-    }
-    const RelMat ps = p / omega;
-    const Eigen::MatrixXd sm = h * ps * h.transpose() + m.noise();
-    const RelMat post = ps - ps * h.transpose() * sm.inverse() * h * ps;
-    bool no_worse = true;
-    double score = 0.0;
-    for (int i = 0; i < kRelStates; ++i) {
-      no_worse = no_worse && post(i, i) <= p(i, i);
-      score += post(i, i) / p(i, i);
-    }
-    if (no_worse && score < best_score) {
-      best_score = score;
-      best_omega = omega;
+  const auto m =
+      IslRange<kRelStates>::to_partner(r, noise, bias_index, pj->rel_lvlh, pj->rel_cov, x, kPartnerAdvantage);
+  const auto h = m.jacobian(x);
+  if (h.allFinite() && m.noise().allFinite()) {
+    const auto share = IslRange<kRelStates>::partner_share(r, pj->rel_lvlh, pj->rel_cov, x);
+    const double own = (h.row(0) * covariance() * h.row(0).transpose())(0, 0);
+    if (own < kPartnerAdvantage * share) {
+      ++s.skipped;
+      return;
     }
   }
-  if (best_omega == 0.0) {
-    ++s.skipped;
-    return;
-  }
-  reset_filter(x, p / best_omega);
-  const UpdateReport u = update(link(best_omega));
-  if (!u.accepted) reset_filter(x, p);  // a rejected link leaves the estimate as it was
+  const UpdateReport u = update(m);  // a non-finite link is screened and counted here
   if (u.accepted) last_range_nis_ = u.nis;
   tally(s, u);
 }

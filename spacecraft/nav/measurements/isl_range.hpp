@@ -43,7 +43,7 @@ class IslRange final : public Measurement<N> {
     return IslRange(obs, noise, bias_index, astro::Vec6::Zero());
   }
   // Link to partner j with relative estimate (x_j, P_j) in the same chief LVLH; J_j at x_own_prior.
-  // partner_cov_scale multiplies P_j (1/(1 − ω) of a covariance-intersection update, relative_navigator.cpp).
+  // partner_cov_scale multiplies P_j's contribution (relative_navigator.cpp counts it more than once).
   static IslRange to_partner(const RangeObservation& obs, const IslNoise& noise, int bias_index,
                              const astro::Vec6& x_j, const astro::Mat6& p_j, const StateVec<N>& x_own_prior,
                              double partner_cov_scale = 1.0) {
@@ -59,6 +59,16 @@ class IslRange final : public Measurement<N> {
     if (m.use_rate_) jj.row(row++) = g->d_rate_d_state1;
     m.r_ += partner_cov_scale * (jj * p_j * jj.transpose());
     return m;
+  }
+
+  // j's share of the first row's variance (range if valid, else range-rate): J_j P_j J_jᵀ; NaN when the
+  // geometry cannot be evaluated.
+  static double partner_share(const RangeObservation& obs, const astro::Vec6& x_j, const astro::Mat6& p_j,
+                              const StateVec<N>& x_own) {
+    const auto g = astro::range::range_and_rate(x_j, astro::Vec6(x_own.template head<6>()));
+    if (!g) return std::numeric_limits<double>::quiet_NaN();
+    const auto& row = obs.range_valid ? g->d_range_d_state1 : g->d_rate_d_state1;
+    return (row * p_j * row.transpose())(0, 0);
   }
 
   MeasVec predict(const StateVec<N>& x) const override {

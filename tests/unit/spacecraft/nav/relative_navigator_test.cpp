@@ -21,6 +21,7 @@
 #include "astro/force/force_model.hpp"
 #include "astro/frames/lvlh.hpp"
 #include "astro/propagation/propagator.hpp"
+#include "astro/range/range.hpp"
 #include "astro/relative/nonlinear.hpp"
 #include "spacecraft/nav/absolute_filter.hpp"
 #include "tests/unit/spacecraft/nav/test_noise.hpp"
@@ -245,5 +246,45 @@ TEST(AbsoluteFilter, ChiefAbsoluteErrorBoundedByTheCommonError) {
   EXPECT_EQ(f.counts().non_finite, 1u);  // the injected infinite fix at step 300
 }
 
+}  // namespace
+}  // namespace ffsim::fsw::nav
+
+namespace ffsim::fsw::nav {
+namespace {
+// A link to a non-chief partner j, fused again and again with the same partner estimate: it is fused only
+// while our variance along the link is at least twice j's share J_j P_j J_jᵀ (relative_navigator.cpp), so it
+// can never drop below that share. Fused as independent (the old code) it fell as R'/N — the feedback that
+// made four deputies' NEES reach ~5e4.
+TEST(RelativeNavigator, PartnerLinkCannotShrinkBelowThePartnersShare) {
+  RelativeNavConfig cfg;
+  cfg.model = PredictionModel::hcw;
+  RelativeNavigator nav(cfg, kChief);
+  const double r0 = 6878137.0, v0 = std::sqrt(astro::kEgm96.mu_m3ps2 / r0);
+  const astro::StateEci chief{astro::Vec3(r0, 0, 0), astro::Vec3(0, v0 * std::cos(1.7), v0 * std::sin(1.7))};
+  const astro::Vec6 own_rel = (astro::Vec6() << 250.0, 0.0, 430.0, 0.0, -0.55, 0.0).finished();
+  const astro::Vec6 partner_rel = (astro::Vec6() << -125.0, 430.0, -215.0, 0.24, 0.28, -0.24).finished();
+  const astro::Mat6 p_abs = astro::Mat6::Identity();
+  nav.initialize_from_absolute(kChief, 0.0, astro::frames::lvlh_to_eci(chief, own_rel), p_abs, chief, p_abs);
+  PartnerEstimate j{3, 0.0, partner_rel, astro::Mat6::Identity() * 0.04};  // σ 0.2 m, 0.2 m/s
+  PeerStepInputs in;
+  in.t_s = 0.0;
+  in.chief = ChiefData{true, 0.0, chief, p_abs, {}};
+  in.partners = std::span<const PartnerEstimate>(&j, 1);
+  nav.fuse_peer_step(in);  // no fix pair: only the chief's frame and the partner's estimate are taken
+  const auto g = astro::range::range_and_rate(partner_rel, own_rel);
+  ASSERT_TRUE(g.has_value());
+  RangeObservation link{3, true, false, g->range_m, 0.0};
+  const double partner_share = (g->d_range_d_state1 * j.rel_cov * g->d_range_d_state1.transpose())(0, 0);
+  RelVec h = RelVec::Zero();
+  h.head<6>() = g->d_range_d_state2.transpose();
+  h(kBiasIndex) = 1.0;
+  const double before = h.dot(nav.covariance() * h);
+  for (int i = 0; i < 200; ++i) nav.fuse_own(0.0, std::span<const RangeObservation>(&link, 1));
+  const double after = h.dot(nav.covariance() * h);
+  std::printf("variance along the link: %.4f m² → %.4f m² after 200 fusions; partner's share %.4f m²\n",
+              before, after, partner_share);
+  EXPECT_LT(after, before) << "the first fusions carry information";
+  EXPECT_GE(after, partner_share * (1.0 - 1e-9));
+}
 }  // namespace
 }  // namespace ffsim::fsw::nav
