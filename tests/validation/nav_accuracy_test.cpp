@@ -5,7 +5,8 @@
 // record. Criteria: LOS-to-chief RMS with ranging ≤ 1/3 of without; relative-state NEES inside its 95 % χ²(6)
 // band on ≥ 90 % of steps; UKF position RMS ≤ 1.1 × EKF. The 3D position ratio (ranging on/off) is asserted ≤
 // 0.85 as a regression guard: the issue asks 0.6, which this filter does not reach yet (measured ≈ 0.8:
-// ranging to the chief fixes the line of sight only; partner links add little under covariance intersection).
+// ranging to the chief fixes the line of sight only; partner links are fused only from a better-informed partner,
+// and in the demo the three deputies are equally informed, so they are skipped).
 
 #include <sys/wait.h>
 
