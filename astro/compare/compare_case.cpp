@@ -48,19 +48,6 @@ bool sequential(ModelKind k) {
          k == ModelKind::ss_drag_ecc;
 }
 
-ChiefReference reference_from(const ClassicalElements& el, const EarthConstants& earth) {
-  ChiefReference c;
-  c.a_m = el.a_m;
-  c.e = el.e;
-  c.i_rad = el.i_rad;
-  c.raan_rad = el.raan_rad;
-  c.argp_rad = el.argp_rad;
-  c.mean_anomaly_rad = el.mean_anomaly_rad;
-  c.epoch_s = 0.0;
-  c.earth = earth;
-  return c;
-}
-
 Result<StateEci> state_from_elements(const SpacecraftCase& sc, const EarthConstants& earth) {
   if (sc.init == InitKind::eci) return sc.eci;
   if (sc.init == InitKind::osculating_elements) return elements::to_state(sc.elements, earth.mu_m3ps2);
@@ -364,8 +351,8 @@ Result<CompareReport> run_compare(const CompareCase& c, const ProgressFn& progre
             *chief_osc_el,
             *chief_mean,
             *dm,
-            reference_from(*chief_osc_el, earth),
-            reference_from(*chief_mean_el, earth),
+            ChiefReference::from_elements(*chief_osc_el, 0.0, earth),
+            ChiefReference::from_elements(*chief_mean_el, 0.0, earth),
             chief_force.density_kgpm3(0.0, chief0->pos_eci_m),
             force_config(c, c.chief).cd_area_over_mass_m2pkg,
             force_config(c, c.deputies[i]).cd_area_over_mass_m2pkg};

@@ -18,6 +18,7 @@
 #include <string_view>
 
 #include "astro/constants.hpp"
+#include "astro/elements/orbital_elements.hpp"
 #include "astro/result.hpp"
 #include "astro/types.hpp"
 
@@ -40,6 +41,8 @@ struct ChiefReference {
   double epoch_s = 0.0;           // seconds past the scenario epoch
   EarthConstants earth = kEgm96;
 
+  static ChiefReference from_elements(const elements::ClassicalElements& el, double epoch_s,
+                                      const EarthConstants& earth);
   double mean_motion_radps() const;          // Keplerian n = sqrt(mu/a^3)
   double arg_latitude_at_epoch_rad() const;  // θ = ω + f at epoch_s
 };

@@ -63,15 +63,7 @@ Result<ChiefReference> mean_chief_reference(const elements::NonsingularElements&
   }
   const auto ce = elements::to_classical(mean);
   if (!ce) return tl::unexpected(ce.error());
-  ChiefReference c;
-  c.a_m = ce->a_m;
-  c.e = ce->e;
-  c.i_rad = ce->i_rad;
-  c.raan_rad = ce->raan_rad;
-  c.argp_rad = ce->argp_rad;
-  c.mean_anomaly_rad = ce->mean_anomaly_rad;
-  c.earth = earth;
-  return c;
+  return ChiefReference::from_elements(*ce, 0.0, earth);
 }
 
 Result<ElementDrivenErrors> ga_elements_vs_zonal_truth(const GimAlfriendModel& ga,

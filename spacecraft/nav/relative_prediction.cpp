@@ -38,15 +38,7 @@ Result<std::unique_ptr<astro::relative::RelativeModel>> make_relative_model(
                                                                    nonlinear_max_step_s, true));
   const auto el = astro::elements::to_classical(chief_est, earth.mu_m3ps2);
   if (!el) return tl::unexpected(el.error());
-  astro::relative::ChiefReference ref;
-  ref.a_m = el->a_m;
-  ref.e = el->e;
-  ref.i_rad = el->i_rad;
-  ref.raan_rad = el->raan_rad;
-  ref.argp_rad = el->argp_rad;
-  ref.mean_anomaly_rad = el->mean_anomaly_rad;
-  ref.epoch_s = chief_t_s;
-  ref.earth = earth;
+  const auto ref = astro::relative::ChiefReference::from_elements(*el, chief_t_s, earth);
   if (kind == PredictionModel::hcw)
     return Ptr(std::make_unique<astro::relative::CwModel>(ref.mean_motion_radps()));
   return Ptr(std::make_unique<astro::relative::SsJ2Model>(ref));
