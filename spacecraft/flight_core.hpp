@@ -27,21 +27,6 @@ struct OwnSensors {
   std::vector<nav::RangeObservation> ranges;  // own raw range/range-rate to each partner at t_k
 };
 
-// What a peer published for step k−1 (NavState + RangeMeasurement).
-struct PeerReport {
-  std::uint32_t sc_id = 0;
-  double t_s = 0.0;
-  nav::GnssFix raw_fix;
-  bool abs_valid = false;
-  astro::StateEci abs;
-  astro::Mat6 abs_cov = astro::Mat6::Zero();
-  bool rel_valid = false;
-  std::uint32_t chief_id = 0;
-  astro::Vec6 rel_lvlh = astro::Vec6::Zero();
-  astro::Mat6 rel_cov = astro::Mat6::Zero();
-  std::vector<nav::RangeObservation> links;  // its own measurements, partner_id = the far end
-};
-
 struct Guidance {
   std::uint32_t version = 0;
   double rho_m = 0.0;
@@ -49,17 +34,6 @@ struct Guidance {
   double alpha_dot_radps = 0.0;
   double ref_t_s = 0.0;
   bool at_reference = false;
-};
-
-struct StepInputs {
-  std::uint64_t k = 0;
-  double t_s = 0.0;
-  OwnSensors own;
-  std::span<const PeerReport> peers;  // live peers' step-(k−1) reports; empty at k = 0
-  std::uint32_t chief_id = 0;
-  std::uint32_t chief_epoch = 0;
-  Guidance guidance;
-  bool safe_mode_commanded = false;
 };
 
 struct NavOutput {
@@ -72,6 +46,25 @@ struct NavOutput {
   astro::Vec6 rel_lvlh = astro::Vec6::Zero();
   astro::Mat6 rel_cov = astro::Mat6::Zero();
   double range_bias_m = 0.0;
+};
+
+// What a peer published for step k−1: its NavState (the NavOutput it computed, stamped with its id and
+// time) and its RangeMeasurement.
+struct PeerReport : NavOutput {
+  std::uint32_t sc_id = 0;
+  double t_s = 0.0;
+  std::vector<nav::RangeObservation> links;  // its own measurements, partner_id = the far end
+};
+
+struct StepInputs {
+  std::uint64_t k = 0;
+  double t_s = 0.0;
+  OwnSensors own;
+  std::span<const PeerReport> peers;  // live peers' step-(k−1) reports; empty at k = 0
+  std::uint32_t chief_id = 0;
+  std::uint32_t chief_epoch = 0;
+  Guidance guidance;
+  bool safe_mode_commanded = false;
 };
 
 struct Health {

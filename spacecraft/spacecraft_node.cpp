@@ -60,6 +60,7 @@ PeerReport peer_report(const ffsim::NavState& n, const ffsim::RangeMeasurement* 
   p.chief_id = n.chief_id();
   p.rel_lvlh << vec3(n.rel_pos_lvlh_m()), vec3(n.rel_vel_lvlh_mps());
   p.rel_cov = cov_of(n.rel_cov());
+  p.range_bias_m = n.range_bias_m();
   if (r != nullptr) {
     for (const auto& l : r->links())
       p.links.push_back({l.to_id(), l.valid(), l.valid(), l.range_m(), l.range_rate_mps()});

@@ -40,17 +40,9 @@ class Ekf {
   }
 
   UpdateReport update(const Measurement<N>& m, Chi2Gate* gate = nullptr) {
-    UpdateReport rep;
-    rep.dof = m.dim();
-    rep.nis = std::numeric_limits<double>::quiet_NaN();
-    const auto reject = [&](RejectReason r) {
-      rep.reason = r;
-      if (gate) gate->count(r);
-      return rep;
-    };
-    // Non-finite y or R first, before any arithmetic on them.
-    if (!m.value().allFinite() || !m.noise().allFinite()) return reject(RejectReason::non_finite);
-    if (rep.dof < 1 || rep.dof > kMaxMeasDim) return reject(RejectReason::model_invalid);
+    UpdateReport rep = start_report(m);
+    const auto reject = [&](RejectReason r) { return rejected(rep, r, gate); };
+    if (const auto why = input_problem(m)) return reject(*why);  // before any arithmetic on y or R
     const MeasVec h = m.predict(x_);
     const MeasJac<N> hj = m.jacobian(x_);
     if (!h.allFinite() || !hj.allFinite()) return reject(RejectReason::model_invalid);

@@ -4,6 +4,10 @@
 // and H = ∂h/∂x at x (the EKF only; the UKF maps sigma points through h). Source: [Alfriend2010]
 // (3.53)–(3.55). A model that cannot be evaluated at x (e.g. a range at coincidence) returns a non-finite h;
 // the filters reject it (RejectReason::model_invalid) instead of fusing it.
+#include <limits>
+#include <optional>
+
+#include "spacecraft/nav/filters/chi2_gate.hpp"
 #include "spacecraft/nav/filters/types.hpp"
 
 namespace ffsim::fsw::nav {
@@ -25,6 +29,27 @@ class Measurement {
   MeasVec y_;
   MeasMat r_;
 };
+
+// The opening both filters' updates share: a report for m (NIS not yet computed), rejections counted on the
+// gate, and the screen applied before any arithmetic on y or R.
+template <int N>
+UpdateReport start_report(const Measurement<N>& m) {
+  UpdateReport rep;
+  rep.dof = m.dim();
+  rep.nis = std::numeric_limits<double>::quiet_NaN();
+  return rep;
+}
+inline UpdateReport rejected(UpdateReport rep, RejectReason why, Chi2Gate* gate) {
+  rep.reason = why;
+  if (gate) gate->count(why);
+  return rep;
+}
+template <int N>
+std::optional<RejectReason> input_problem(const Measurement<N>& m) {
+  if (!m.value().allFinite() || !m.noise().allFinite()) return RejectReason::non_finite;
+  if (m.dim() < 1 || m.dim() > kMaxMeasDim) return RejectReason::model_invalid;
+  return std::nullopt;
+}
 
 // y = H x + v: the linear-Gaussian case (AC-34) and any direct state observation.
 template <int N>

@@ -130,17 +130,10 @@ class Ukf {
 
   // Table 3.1 steps 4–5 with the Joseph form above.
   UpdateReport update(const Measurement<N>& m, Chi2Gate* gate = nullptr) {
-    UpdateReport rep;
-    rep.dof = m.dim();
-    rep.nis = std::numeric_limits<double>::quiet_NaN();
-    const auto reject = [&](RejectReason r) {
-      rep.reason = r;
-      if (gate) gate->count(r);
-      return rep;
-    };
-    if (!m.value().allFinite() || !m.noise().allFinite()) return reject(RejectReason::non_finite);
+    UpdateReport rep = start_report(m);
+    const auto reject = [&](RejectReason r) { return rejected(rep, r, gate); };
+    if (const auto why = input_problem(m)) return reject(*why);  // before any arithmetic on y or R
     const int md = rep.dof;
-    if (md < 1 || md > kMaxMeasDim) return reject(RejectReason::model_invalid);
     SigmaMat xs;
     StateMat<N> p_used;
     if (!sigma_points(x_, p_, xs, &p_used)) return reject(RejectReason::singular);
