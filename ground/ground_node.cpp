@@ -1,9 +1,11 @@
 #include "ground/ground_node.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <ctime>
 #include <deque>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -23,18 +25,23 @@
 namespace ffsim::ground {
 namespace {
 using Clock = std::chrono::steady_clock;
-using Sample = std::variant<ffsim::Housekeeping, ffsim::RangeMeasurement, ffsim::NavState, ffsim::TruthState,
-                            ffsim::ManeuverReport, ffsim::StepStatus>;
+using Sample = std::variant<ffsim::Housekeeping, ffsim::NavState, ffsim::TruthFrame, ffsim::ManeuverReport,
+                            ffsim::StepStatus>;
 
-// Samples from the middleware threads to the archive thread (SQLite is used from one thread).
+// Samples from the middleware threads to the archive thread (SQLite is used from one thread). Only samples
+// the loop must act on at once wake it (a StepStatus, a decision step's telemetry, a full batch); the rest
+// wait for the next wake, so the archive thread is woken about once per step instead of once per sample.
 class Inbox {
  public:
-  void push(Sample s) {
+  static constexpr std::size_t batch = 1024;
+  void push(Sample s, bool urgent) {
+    bool wake = urgent;
     {
       std::lock_guard lock(mutex_);
       queue_.push_back(std::move(s));
+      wake = wake || queue_.size() >= batch;
     }
-    cv_.notify_one();
+    if (wake) cv_.notify_one();
   }
   std::deque<Sample> take(std::chrono::milliseconds wait) {
     std::unique_lock lock(mutex_);
@@ -120,11 +127,14 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   bus::Participant participant(po);
 
   Inbox inbox;
+  // The decision step the loop waits for; its telemetry wakes the loop (UINT64_MAX: no decisions).
+  std::atomic<std::uint64_t> decision_due{std::numeric_limits<std::uint64_t>::max()};
   // Step-stamped receipts for the decision barrier: (sc_id, step) of Housekeeping and NavState.
   std::mutex seen_mutex;
   std::condition_variable seen_cv;
   std::set<std::pair<std::uint64_t, std::uint32_t>> hk_seen, nav_seen;
   const bus::EndpointOptions archive_qos{"", bus::QosRow::archive_reader};
+  const bus::EndpointOptions nav_qos{"sc/*", bus::QosRow::archive_reader};  // every spacecraft's partition
   std::atomic<std::uint64_t> foreign{0};
   bus::Reader<ffsim::Housekeeping> hk_reader(
       participant, bus::topic::housekeeping,
@@ -135,7 +145,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
           hk_seen.insert({hk.step(), hk.sc_id()});
         }
         seen_cv.notify_all();
-        inbox.push(hk);
+        inbox.push(hk, hk.step() == decision_due.load());
       },
       archive_qos);
   bus::Reader<ffsim::NavState> nav_reader(
@@ -147,27 +157,20 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
           nav_seen.insert({nav.step(), nav.sc_id()});
         }
         seen_cv.notify_all();
-        inbox.push(nav);
+        inbox.push(nav, nav.step() == decision_due.load());
       },
-      archive_qos);
-  bus::Reader<ffsim::RangeMeasurement> range_reader(
-      participant, bus::topic::range,
-      [&](const ffsim::RangeMeasurement& r, const bus::SampleOrigin& origin) {
-        if (!bus::spoken_by(origin, "sc", r.from_id())) return void(++foreign);
-        inbox.push(r);
-      },
-      archive_qos);
+      nav_qos);
   bus::Reader<ffsim::ManeuverReport> maneuver_reader(
       participant, bus::topic::maneuver,
       [&](const ffsim::ManeuverReport& m, const bus::SampleOrigin& origin) {
         if (!bus::spoken_by(origin, "sc", m.sc_id())) return void(++foreign);
-        inbox.push(m);
+        inbox.push(m, false);
       },
       archive_qos);
-  bus::Reader<ffsim::TruthState> truth_reader(
+  bus::Reader<ffsim::TruthFrame> truth_reader(
       participant, bus::topic::truth,
-      [&](const ffsim::TruthState& t, const bus::SampleOrigin& origin) {
-        if (bus::spoken_by(origin, "world", 0)) inbox.push(t);
+      [&](const ffsim::TruthFrame& t, const bus::SampleOrigin& origin) {
+        if (bus::spoken_by(origin, "world", 0)) inbox.push(t, false);
       },
       archive_qos);
   std::mutex status_mutex;
@@ -182,7 +185,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
           live = st.live_ids();
         }
         seen_cv.notify_all();
-        inbox.push(st);
+        inbox.push(st, true);
       },
       archive_qos);
   std::set<std::uint32_t> lost;
@@ -223,7 +226,6 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   std::vector<bus::MatchRequirement> req;
   req.push_back({"reader ffsim/tm/housekeeping", [&] { return hk_reader.matched(); }, n});
   req.push_back({"reader ffsim/formation/nav", [&] { return nav_reader.matched(); }, n});
-  req.push_back({"reader ffsim/formation/range", [&] { return range_reader.matched(); }, n});
   req.push_back({"reader ffsim/sim/truth", [&] { return truth_reader.matched(); }, 1});
   req.push_back({"reader ffsim/sim/step_status", [&] { return status_reader.matched(); }, 1});
   req.push_back({"writer ffsim/sim/ground_step", [&] { return ground_step_writer.matched(); }, 1});
@@ -240,6 +242,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s.lockstep.member_timeout_s));
   const std::uint64_t period = s.ground.decision_period_steps;
   std::uint64_t next_decision = 0;
+  if (period > 0) decision_due = next_decision;
   std::uint64_t last_commit_step = 0;
   const auto publish_watermarks = [&](const std::vector<Watermark>& moved) {
     for (const auto& w : moved) {
@@ -328,7 +331,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
       spdlog::warn("k={} chief assignment not acknowledged by every reader within 2 s", k);
   };
   // Highest step received per (table, spacecraft): the run's tail must be in before the ground leaves.
-  std::map<std::uint32_t, std::uint64_t> last_hk, last_nav, last_range, last_truth;
+  std::map<std::uint32_t, std::uint64_t> last_hk, last_nav, last_truth;
   std::vector<std::uint32_t> final_live;
   auto note = [](std::map<std::uint32_t, std::uint64_t>& m, std::uint32_t id, std::uint64_t step) {
     auto [it, fresh] = m.try_emplace(id, step);
@@ -379,10 +382,8 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
                            astro::Vec3(p[0], p[1], p[2]),
                            astro::Vec3(v[0], v[1], v[2])};
               }
-            } else if constexpr (std::is_same_v<T, ffsim::RangeMeasurement>) {
-              note(last_range, x.from_id(), x.step());
-            } else if constexpr (std::is_same_v<T, ffsim::TruthState>) {
-              note(last_truth, x.sc_id(), x.step());
+            } else if constexpr (std::is_same_v<T, ffsim::TruthFrame>) {
+              for (const auto& one : x.spacecraft()) note(last_truth, one.sc_id(), x.step());
             }
           },
           sample);
@@ -391,7 +392,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   // Every live spacecraft's last-step telemetry and truth are in (samples of one writer arrive in order).
   const auto tail_complete = [&] {
     for (auto id : final_live) {
-      for (const auto* m : {&last_hk, &last_nav, &last_range, &last_truth}) {
+      for (const auto* m : {&last_hk, &last_nav, &last_truth}) {
         const auto it = m->find(id);
         if (it == m->end() || it->second < summary.last_step) return false;
       }
@@ -425,6 +426,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
         ground_step_writer.write(gs);
         spdlog::debug("ground step k={}", next_decision);
         next_decision += period;
+        decision_due = next_decision;
         std::erase_if(hk_seen, [&](const auto& p) { return p.first < next_decision - period; });
         std::erase_if(nav_seen, [&](const auto& p) { return p.first < next_decision - period; });
       }

@@ -5,9 +5,8 @@
 // build on it.
 //   topics written: ffsim/ground/chief, ffsim/ground/guidance, ffsim/sim/ground_step, ffsim/ground/watermark,
 //                   ffsim/sim/ready
-//   topics read (archive readers, keep-all): ffsim/tm/housekeeping, ffsim/formation/range,
-//   ffsim/formation/nav,
-//                   ffsim/sim/truth, ffsim/tm/maneuver, ffsim/sim/step_status
+//   topics read (archive readers, keep-all): ffsim/tm/housekeeping, ffsim/formation/nav (range links
+//                   included), ffsim/sim/truth, ffsim/tm/maneuver, ffsim/sim/step_status
 #include <atomic>
 #include <cstdint>
 #include <string>

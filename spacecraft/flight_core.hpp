@@ -48,8 +48,8 @@ struct NavOutput {
   double range_bias_m = 0.0;
 };
 
-// What a peer published for step k−1: its NavState (the NavOutput it computed, stamped with its id and
-// time) and its RangeMeasurement.
+// What a peer published for step k−1 in its NavState: the NavOutput it computed, stamped with its id and
+// time, and its range links.
 struct PeerReport : NavOutput {
   std::uint32_t sc_id = 0;
   double t_s = 0.0;
@@ -89,7 +89,7 @@ struct Burn {
 
 struct StepOutputs {
   NavOutput nav;
-  std::vector<nav::RangeObservation> ranges;  // what we publish as RangeMeasurement(k)
+  std::vector<nav::RangeObservation> ranges;  // what we publish in NavState(k).links
   Health health;
   std::optional<Burn> burn;
 };

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <fmt/core.h>
@@ -47,7 +48,7 @@ nav::GnssFix from_wire(const ffsim::GnssFix& g) {
   return {g.valid(), g.t(), vec3(g.pos_eci_m()), vec3(g.vel_eci_mps())};
 }
 
-PeerReport peer_report(const ffsim::NavState& n, const ffsim::RangeMeasurement* r) {
+PeerReport peer_report(const ffsim::NavState& n) {
   PeerReport p;
   p.sc_id = n.sc_id();
   p.t_s = n.t();
@@ -61,10 +62,8 @@ PeerReport peer_report(const ffsim::NavState& n, const ffsim::RangeMeasurement* 
   p.rel_lvlh << vec3(n.rel_pos_lvlh_m()), vec3(n.rel_vel_lvlh_mps());
   p.rel_cov = cov_of(n.rel_cov());
   p.range_bias_m = n.range_bias_m();
-  if (r != nullptr) {
-    for (const auto& l : r->links())
-      p.links.push_back({l.to_id(), l.valid(), l.valid(), l.range_m(), l.range_rate_mps()});
-  }
+  for (const auto& l : n.links())
+    p.links.push_back({l.to_id(), l.valid(), l.valid(), l.range_m(), l.range_rate_mps()});
   return p;
 }
 }  // namespace
@@ -85,28 +84,37 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
   bus::Participant participant(po);
   std::atomic<std::uint32_t> foreign{0};
 
+  std::atomic<bool> dropped{false};  // the world's last frame to us said so (DESIGN §4)
   bus::StepBuffer<ffsim::SensorFrame> frames;
   bus::Reader<ffsim::SensorFrame> sensor_reader(
       participant, bus::topic::sensors,
       [&](const ffsim::SensorFrame& f, const bus::SampleOrigin& origin) {
-        if (bus::spoken_by(origin, "world", 0) && f.sc_id() == self) frames.put(self, f.step(), f);
+        if (!bus::spoken_by(origin, "world", 0) || f.sc_id() != self) return;
+        if (f.dropped()) {
+          dropped = true;
+          frames.wake();
+        } else {
+          frames.put(self, f.step(), f);
+        }
       },
       bus::EndpointOptions::for_spacecraft(self));
-  bus::StepBuffer<ffsim::RangeMeasurement> ranges;
-  bus::Reader<ffsim::RangeMeasurement> range_reader(
-      participant, bus::topic::range, [&](const ffsim::RangeMeasurement& r, const bus::SampleOrigin& origin) {
-        if (r.from_id() == self) return;
-        if (!bus::spoken_by(origin, "sc", r.from_id())) return void(++foreign);  // spoofed sc_id: never fused
-        ranges.put(r.from_id(), r.step(), r);
-      });
+  // Peers' NavState, read in their partitions (sc/<peer>): our own sample never comes back to us (a
+  // self-match cost a delivery per step, measured in bench/lockstep). No peers, no reader.
+  std::vector<std::uint32_t> peer_ids;
+  for (const auto id : cfg.member_ids)
+    if (id != self) peer_ids.push_back(id);
   bus::StepBuffer<ffsim::NavState> navs;
-  bus::Reader<ffsim::NavState> nav_reader(participant, bus::topic::nav,
-                                          [&](const ffsim::NavState& n, const bus::SampleOrigin& origin) {
-                                            if (n.sc_id() == self) return;
-                                            if (!bus::spoken_by(origin, "sc", n.sc_id()))
-                                              return void(++foreign);
-                                            navs.put(n.sc_id(), n.step(), n);
-                                          });
+  std::optional<bus::Reader<ffsim::NavState>> nav_reader;
+  if (!peer_ids.empty()) {
+    nav_reader.emplace(
+        participant, bus::topic::nav,
+        [&](const ffsim::NavState& n, const bus::SampleOrigin& origin) {
+          if (n.sc_id() == self) return;
+          if (!bus::spoken_by(origin, "sc", n.sc_id())) return void(++foreign);
+          navs.put(n.sc_id(), n.step(), n);
+        },
+        bus::EndpointOptions{bus::spacecraft_partitions(peer_ids), std::nullopt});
+  }
   std::mutex decisions_mutex;
   std::map<std::uint32_t, ffsim::ChiefAssignment> chiefs;      // by epoch
   std::map<std::uint32_t, ffsim::FormationGuidance> guidance;  // own, by version
@@ -123,37 +131,22 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
         std::lock_guard lock(decisions_mutex);
         guidance[g.version()] = g;
       });
-  std::atomic<bool> dropped{false}, final_seen{false};
-  bus::Reader<ffsim::StepStatus> status_reader(
-      participant, bus::topic::step_status,
-      [&](const ffsim::StepStatus& st, const bus::SampleOrigin& origin) {
-        if (!bus::spoken_by(origin, "world", 0)) return;
-        for (const auto& d : st.dropped())
-          if (d.kind() == ffsim::KIND_SPACECRAFT && d.id() == self) dropped = true;
-        if (st.final_step()) final_seen = true;
-        frames.wake();
-      });
-
-  bus::Writer<ffsim::RangeMeasurement> range_writer(participant, bus::topic::range);
-  bus::Writer<ffsim::NavState> nav_writer(participant, bus::topic::nav);
+  bus::Writer<ffsim::NavState> nav_writer(participant, bus::topic::nav,
+                                          bus::EndpointOptions::for_spacecraft(self));
   bus::Writer<ffsim::Housekeeping> hk_writer(participant, bus::topic::housekeeping);
   bus::Writer<ffsim::ManeuverReport> maneuver_writer(participant, bus::topic::maneuver);
   bus::Writer<ffsim::Actuation> actuation_writer(participant, bus::topic::actuation);
   bus::Writer<ffsim::Ready> ready_writer(participant, bus::topic::ready);
 
-  // Matched counts include our own endpoints: a participant's reader matches its own writer of the same
-  // topic. So range/nav readers need every peer plus ourselves, and range/nav writers every peer, the ground
-  // and us; counting without the +1 let a Ready go out before one peer had matched (a lost step-0 sample).
-  const int peers = static_cast<int>(cfg.member_ids.size()) - 1;
+  // A Ready must not go out before every peer has matched (a lost step-0 sample): the nav reader needs every
+  // peer's writer, the nav writer every peer's reader and the ground's.
+  const int peers = static_cast<int>(peer_ids.size());
   const int ground = o.expect_ground ? 1 : 0;
   std::vector<bus::MatchRequirement> req = {
       {"reader ffsim/sim/sensors", [&] { return sensor_reader.matched(); }, 1},
       {"writer ffsim/sim/actuation", [&] { return actuation_writer.matched(); }, 1},
-      {"reader ffsim/sim/step_status", [&] { return status_reader.matched(); }, 1},
-      {"reader ffsim/formation/range", [&] { return range_reader.matched(); }, peers + 1},
-      {"reader ffsim/formation/nav", [&] { return nav_reader.matched(); }, peers + 1},
-      {"writer ffsim/formation/range", [&] { return range_writer.matched(); }, peers + ground + 1},
-      {"writer ffsim/formation/nav", [&] { return nav_writer.matched(); }, peers + ground + 1},
+      {"reader ffsim/formation/nav", [&] { return nav_reader ? nav_reader->matched() : 0; }, peers},
+      {"writer ffsim/formation/nav", [&] { return nav_writer.matched(); }, peers + ground},
       {"writer ffsim/tm/housekeeping", [&] { return hk_writer.matched(); }, ground},
       {"reader ffsim/ground/chief", [&] { return chief_reader.matched(); }, ground},
   };
@@ -165,12 +158,15 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
 
   std::uint64_t k = 0;
   for (; k < cfg.steps && !stop; ++k) {
-    auto frame = frames.wait_for(self, k, Clock::now() + 3 * member_timeout);
-    if (!frame) {
+    const std::uint32_t self_id[] = {self};
+    auto got_frame = frames.wait_for_all(self_id, k, Clock::now() + 3 * member_timeout,
+                                         [&](std::uint32_t) { return dropped.load(); });
+    if (got_frame.samples.empty()) {
       if (dropped) break;
       spdlog::error("no SensorFrame k={} within {} s: the world is gone", k, 3 * cfg.member_timeout_s);
       return 1;
     }
+    const ffsim::SensorFrame& frame = got_frame.samples.front().second;
     // The chief epoch and guidance version in force must be held (DESIGN §4): wait for them, bounded.
     const auto until = Clock::now() + member_timeout;
     ffsim::ChiefAssignment chief;
@@ -178,18 +174,18 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     for (;;) {
       {
         std::lock_guard lock(decisions_mutex);
-        const bool have_chief = frame->chief_epoch() == 0 || chiefs.contains(frame->chief_epoch());
+        const bool have_chief = frame.chief_epoch() == 0 || chiefs.contains(frame.chief_epoch());
         const bool have_guidance =
-            frame->guidance_version() == 0 || guidance.contains(frame->guidance_version());
+            frame.guidance_version() == 0 || guidance.contains(frame.guidance_version());
         if (have_chief && have_guidance) {
-          if (frame->chief_epoch() != 0) chief = chiefs.at(frame->chief_epoch());
-          if (frame->guidance_version() != 0) slot = guidance.at(frame->guidance_version());
+          if (frame.chief_epoch() != 0) chief = chiefs.at(frame.chief_epoch());
+          if (frame.guidance_version() != 0) slot = guidance.at(frame.guidance_version());
           break;
         }
       }
       if (Clock::now() > until) {
-        spdlog::error("chief epoch {} / guidance version {} never arrived k={}", frame->chief_epoch(),
-                      frame->guidance_version(), k);
+        spdlog::error("chief epoch {} / guidance version {} never arrived k={}", frame.chief_epoch(),
+                      frame.guidance_version(), k);
         return 1;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -198,34 +194,24 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     std::vector<PeerReport> reports;
     if (k > 0) {
       std::vector<std::uint32_t> live_peers;
-      for (auto id : frame->live_ids())
+      for (auto id : frame.live_ids())
         if (id != self) live_peers.push_back(id);
-      const auto deadline = Clock::now() + member_timeout;
-      const auto got_nav = navs.wait_for_all(live_peers, k - 1, deadline);
-      const auto got_range = ranges.wait_for_all(live_peers, k - 1, deadline);
-      if (!got_nav.missing.empty() || !got_range.missing.empty()) {
-        spdlog::warn("peer data of k={} missing nav={} range={}", k - 1, got_nav.missing.size(),
-                     got_range.missing.size());
-      }
-      std::map<std::uint32_t, const ffsim::RangeMeasurement*> range_by_id;
-      for (const auto& [id, r] : got_range.samples) range_by_id[id] = &r;
-      for (const auto& [id, n] : got_nav.samples) {
-        const auto it = range_by_id.find(id);
-        reports.push_back(peer_report(n, it == range_by_id.end() ? nullptr : it->second));
-      }
+      const auto got = navs.wait_for_all(live_peers, k - 1, Clock::now() + member_timeout);
+      if (!got.missing.empty())
+        spdlog::warn("peer data of k={} missing from {} peers", k - 1, got.missing.size());
+      for (const auto& [id, n] : got.samples) reports.push_back(peer_report(n));
       navs.drop_before(k - 1);
-      ranges.drop_before(k - 1);
     }
     StepInputs in;
     in.k = k;
-    in.t_s = frame->t();
-    in.own.gnss = from_wire(frame->gnss());
-    for (const auto& r : frame->ranging()) {
+    in.t_s = frame.t();
+    in.own.gnss = from_wire(frame.gnss());
+    for (const auto& r : frame.ranging()) {
       in.own.ranges.push_back({r.to_id(), r.valid(), r.valid(), r.range_m(), r.range_rate_mps()});
     }
     in.peers = reports;
-    in.chief_id = frame->chief_epoch() != 0 ? chief.chief_id() : frame->chief_id();
-    in.chief_epoch = frame->chief_epoch();
+    in.chief_id = frame.chief_epoch() != 0 ? chief.chief_id() : frame.chief_id();
+    in.chief_epoch = frame.chief_epoch();
     if (slot) {
       in.guidance = {slot->version(),    slot->rho_m(),
                      slot->alpha0_rad(), slot->alpha_dot_radps(),
@@ -241,25 +227,20 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
       spdlog::error("flight software failed k={}: {}", k, out.error().message);
       return 1;
     }
-    const double t = frame->t();
-    ffsim::RangeMeasurement rm;
-    rm.from_id(self);
-    rm.step(k);
-    rm.t(t);
+    const double t = frame.t();
+    ffsim::NavState ns;
+    ns.sc_id(self);
+    ns.step(k);
+    ns.t(t);
+    ns.raw_gnss(frame.gnss());
     for (const auto& r : out->ranges) {
       ffsim::RangeLink l;
       l.to_id(r.partner_id);
       l.valid(r.range_valid);
       l.range_m(r.range_m);
       l.range_rate_mps(r.range_rate_mps);
-      rm.links().push_back(l);
+      ns.links().push_back(l);
     }
-    range_writer.write(rm);
-    ffsim::NavState ns;
-    ns.sc_id(self);
-    ns.step(k);
-    ns.t(t);
-    ns.raw_gnss(frame->gnss());
     ns.abs_valid(out->nav.abs_valid);
     put3(ns.abs_pos_eci_m(), out->nav.abs.pos_eci_m);
     put3(ns.abs_vel_eci_mps(), out->nav.abs.vel_eci_mps);
@@ -290,7 +271,7 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     hk.foreign_rejected_count(foreign.load());
     hk.chief_id(in.chief_id);
     hk.chief_epoch(in.chief_epoch);
-    hk.guidance_version(frame->guidance_version());
+    hk.guidance_version(frame.guidance_version());
     hk_writer.write(hk);
     ffsim::Actuation act;
     act.sc_id(self);
@@ -320,13 +301,10 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     spdlog::warn("dropped by the world at k={}: safe mode, exiting 3", k);
     return 3;
   }
-  // Wait for the world's final StepStatus, so our last samples are delivered before we leave.
-  const auto until = Clock::now() + std::chrono::seconds(10);
-  while (!final_seen && !stop && Clock::now() < until)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  // The ground may lag behind the lockstep: our last telemetry must be acknowledged before we go.
+  // Our last samples must be delivered before the participant goes: the world's last Actuation, the peers'
+  // last NavState, and the telemetry of a ground that may lag behind the lockstep.
   const auto ack_timeout = std::chrono::duration_cast<std::chrono::milliseconds>(member_timeout);
-  const bool acked = range_writer.wait_for_acknowledgments(ack_timeout) &&
+  const bool acked = actuation_writer.wait_for_acknowledgments(ack_timeout) &&
                      nav_writer.wait_for_acknowledgments(ack_timeout) &&
                      hk_writer.wait_for_acknowledgments(ack_timeout) &&
                      maneuver_writer.wait_for_acknowledgments(ack_timeout);

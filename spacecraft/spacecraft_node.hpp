@@ -1,12 +1,11 @@
 #pragma once
 // ffsim-spacecraft's DDS shell (DESIGN §4): read → convert → FlightCore::step → convert → write, once per
 // step.
-//   topics read:    ffsim/sim/sensors (partition sc/<id>), ffsim/formation/range, ffsim/formation/nav (peers,
-//   only
-//                   from the participant that announced that sc_id), ffsim/ground/chief,
-//                   ffsim/ground/guidance, ffsim/sim/step_status
-//   topics written: ffsim/formation/range, ffsim/formation/nav, ffsim/tm/housekeeping, ffsim/tm/maneuver,
-//                   ffsim/sim/actuation (last: it ends our step), ffsim/sim/ready
+//   topics read:    ffsim/sim/sensors (partition sc/<id>), ffsim/formation/nav (peers, only from the
+//                   participant that announced that sc_id), ffsim/ground/chief, ffsim/ground/guidance,
+//                   ffsim/sim/step_status
+//   topics written: ffsim/formation/nav (with the step's range links), ffsim/tm/housekeeping,
+//                   ffsim/tm/maneuver, ffsim/sim/actuation (last: it ends our step), ffsim/sim/ready
 #include <atomic>
 #include <cstdint>
 #include <string>

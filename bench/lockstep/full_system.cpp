@@ -101,13 +101,10 @@ std::vector<TopicCount> count_samples(const std::string& archive, std::uint32_t 
   const auto measured = [](const char* table) { return fmt::format("measured: rows of {}", table); };
   std::vector<TopicCount> t;
   t.push_back({"ffsim/sim/sensors", "world", live, 1, "measured live set: Σ_k |step_status.live_ids|"});
-  t.push_back({"ffsim/sim/truth", "world", db.scalar("SELECT COUNT(*) FROM truth_state"), 1,
-               measured("truth_state")});
+  t.push_back({"ffsim/sim/truth", "world", db.scalar("SELECT COUNT(DISTINCT step) FROM truth_state"), 1,
+               "measured: steps of truth_state (one TruthFrame per step)"});
   t.push_back({"ffsim/sim/step_status", "world", static_cast<double>(archived_steps), ni + 1,
                measured("step_status")});
-  t.push_back({"ffsim/formation/range", "spacecraft",
-               db.scalar("SELECT COUNT(*) FROM (SELECT DISTINCT from_id, step FROM range_measurement)"), ni,
-               "measured: distinct (from_id, step) of range_measurement"});
   t.push_back({"ffsim/formation/nav", "spacecraft", db.scalar("SELECT COUNT(*) FROM nav_state"), ni,
                measured("nav_state")});
   t.push_back({"ffsim/tm/housekeeping", "spacecraft", db.scalar("SELECT COUNT(*) FROM housekeeping"), 1,

@@ -8,6 +8,8 @@
 // Every DDS process must run in a private network namespace: run it through tests/support/isolated.sh.
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -36,6 +38,7 @@ struct Options {
   std::vector<std::uint32_t> spacecraft{2, 4, 8, 16};
   std::uint64_t steps = 600;
   std::uint64_t barrier_steps = 3000;
+  int rounds = 3;  // full, barrier, full, barrier, …: the machine's speed drifts by ±15 % over seconds
   std::uint32_t domain = 42;
   std::string ffsim_exe;
   std::string scenario = std::string(FFSIM_SOURCE_DIR) + "/scenarios/demo.yaml";
@@ -54,6 +57,7 @@ struct Row {
   std::optional<FullResult> full;
   std::optional<Measurement> barrier;
   std::vector<std::string> errors;
+  std::vector<double> round_ratios;  // every round's full/barrier; the row shows the median round
   int processes() const { return static_cast<int>(n) + 2; }
   std::optional<double> ratio() const {
     if (!full || !barrier || barrier->steps_per_s() <= 0) return std::nullopt;
@@ -134,6 +138,7 @@ nlohmann::ordered_json row_json(const Row& r) {
   }
   const auto ratio = r.ratio();
   j["full_to_barrier"] = ratio ? nlohmann::ordered_json(*ratio) : nlohmann::ordered_json();
+  j["round_ratios"] = r.round_ratios;
   j["errors"] = r.errors;
   return j;
 }
@@ -147,7 +152,8 @@ double load_average() {
 void print_table(const Options& o, const std::vector<Row>& rows, double wall_s, double load_before,
                  double load_after) {
   std::printf("ffsim-lockstep-bench: full system (ffsim run: dt = 1 s, EKF, archive on) vs bare barrier\n");
-  std::printf("(same process count, one smallest sample each way per step), one after the other\n");
+  std::printf("(same process count, one smallest sample each way per step), alternating, %d round(s) per N\n",
+              o.rounds);
   std::printf("domain %u, %ld CPUs; 1-min load average %.2f before (other work on the machine), %.2f after\n",
               o.domain, ::sysconf(_SC_NPROCESSORS_ONLN), load_before, load_after);
   std::printf("(this benchmark's own threads count in it too)\n\n");
@@ -170,6 +176,12 @@ void print_table(const Options& o, const std::vector<Row>& rows, double wall_s, 
                 num(b, b ? r.barrier->cpu_us_per_step_per_process() : 0, "{:.0f}").c_str(),
                 num(ratio.has_value(), ratio.value_or(0), "{:.3f}").c_str());
   }
+  for (const auto& r : rows) {
+    std::string all;
+    for (const double x : r.round_ratios) all += fmt::format("{}{:.3f}", all.empty() ? "" : ", ", x);
+    if (!all.empty())
+      std::printf("N = %u: ratio of each round %s (the row is the median round)\n", r.n, all.c_str());
+  }
   for (const auto& r : rows)
     for (const auto& e : r.errors) std::printf("N = %u failed: %s\n", r.n, e.c_str());
   std::printf("\ntargets (reported, not asserted):\n");
@@ -184,18 +196,65 @@ void print_table(const Options& o, const std::vector<Row>& rows, double wall_s, 
       "           lines, W = --steps; barrier: its world's lines, W = --barrier-steps), timed on",
       "           arrival here: start-up, Ready handshake, shut-down are outside. RTF = steps/s x dt",
       "  samples  DDS samples written per step by all processes, from the run's archive: rows of",
-      "           truth, step_status, nav, housekeeping, maneuver, chief, guidance, and range",
-      "           samples (distinct from_id, step); SensorFrame and Actuation one per live spacecraft",
+      "           truth (steps), step_status, nav, housekeeping, maneuver, chief and",
+      "           guidance; SensorFrame and Actuation one per live spacecraft",
       "           per step (archived live sets); GroundStep, watermark, Ready derived from the",
       "           protocol. Barrier: N + 2 by construction",
       "  CPU      utime + stime (all threads) of every DDS process from /proc/<pid>/stat at both",
       "           ends of the window, summed / (window steps x processes); the `ffsim run`",
       "           launcher itself is not counted (it is in --json)",
-      "  ratio    full steps/s / barrier steps/s",
+      "  ratio    full steps/s / barrier steps/s of one round (a full run, then a barrier run);",
+      "           --rounds of them per N, the row is the median round",
   };
   std::printf("\n");
   for (const char* line : kNotes) std::printf("%s\n", line);
   std::printf("\nbenchmark wall time: %.1f s\n", wall_s);
+}
+
+// One round for N: the full system, then the bare barrier, on the same domain.
+Row measure_round(const Options& o, const fs::path& self, std::uint32_t n, int round,
+                  const std::atomic<bool>& interrupted) {
+  Row row;
+  row.n = n;
+  TempDir tmp("ffsim-lockstep-bench");
+  if (o.keep_temp) tmp.keep();
+  try {
+    FullRun run;
+    run.ffsim_exe = o.ffsim_exe;
+    run.base_scenario = o.scenario;
+    run.work_dir = tmp.path();
+    run.spacecraft = n;
+    run.domain = o.domain;
+    run.window_steps = o.steps;
+    run.timeout_s = o.timeout_s;
+    run.log_level = "info";  // the launcher passes warn on to its children ("warn" would become "warning")
+    spdlog::info("N={} round {}/{} full system: ffsim run, {} + 30 steps", n, round, o.rounds, o.steps);
+    row.full = measure_full_system(run);
+    spdlog::info("N={} full system: {:.1f} steps/s, {:.0f} us CPU/step/process", n, row.full->m.steps_per_s(),
+                 row.full->m.cpu_us_per_step_per_process());
+  } catch (const ffsim::RuntimeError& e) {
+    row.errors.push_back(fmt::format("full system: {}", e.what()));
+    spdlog::error("N={} full system: {}", n, e.what());
+  }
+  if (!interrupted) {
+    try {
+      BarrierRun run;
+      run.spacecraft = n;
+      run.domain = o.domain;
+      run.window_steps = o.barrier_steps;
+      run.timeout_s = o.timeout_s;
+      spdlog::info("N={} round {}/{} barrier: {} processes, {} + 30 steps", n, round, o.rounds, n + 2,
+                   o.barrier_steps);
+      row.barrier = measure_barrier(self.string(), run);
+      spdlog::info("N={} barrier: {:.1f} steps/s, {:.0f} us CPU/step/process", n, row.barrier->steps_per_s(),
+                   row.barrier->cpu_us_per_step_per_process());
+    } catch (const ffsim::RuntimeError& e) {
+      row.errors.push_back(fmt::format("barrier: {}", e.what()));
+      spdlog::error("N={} barrier: {}", n, e.what());
+    }
+  }
+  if (o.keep_temp) spdlog::info("kept {}", tmp.path());
+  return row;
 }
 
 int run_benchmark(Options& o) {
@@ -231,45 +290,26 @@ int run_benchmark(Options& o) {
   std::vector<Row> rows;
   for (const auto n : o.spacecraft) {
     if (interrupted) break;
-    Row row;
-    row.n = n;
-    TempDir tmp("ffsim-lockstep-bench");
-    if (o.keep_temp) tmp.keep();
-    try {
-      FullRun run;
-      run.ffsim_exe = o.ffsim_exe;
-      run.base_scenario = o.scenario;
-      run.work_dir = tmp.path();
-      run.spacecraft = n;
-      run.domain = o.domain;
-      run.window_steps = o.steps;
-      run.timeout_s = o.timeout_s;
-      run.log_level = "info";  // the launcher passes warn on to its children ("warn" would become "warning")
-      spdlog::info("N={} full system: ffsim run, {} + 30 steps", n, o.steps);
-      row.full = measure_full_system(run);
-      spdlog::info("N={} full system: {:.1f} steps/s, {:.0f} us CPU/step/process", n,
-                   row.full->m.steps_per_s(), row.full->m.cpu_us_per_step_per_process());
-    } catch (const ffsim::RuntimeError& e) {
-      row.errors.push_back(fmt::format("full system: {}", e.what()));
-      spdlog::error("N={} full system: {}", n, e.what());
+    std::vector<Row> rounds;
+    for (int round = 1; round <= o.rounds && !interrupted; ++round) {
+      rounds.push_back(measure_round(o, self, n, round, interrupted));
+      if (!rounds.back().errors.empty()) break;
     }
-    if (!interrupted) {
-      try {
-        BarrierRun run;
-        run.spacecraft = n;
-        run.domain = o.domain;
-        run.window_steps = o.barrier_steps;
-        run.timeout_s = o.timeout_s;
-        spdlog::info("N={} barrier: {} processes, {} + 30 steps", n, n + 2, o.barrier_steps);
-        row.barrier = measure_barrier(self.string(), run);
-        spdlog::info("N={} barrier: {:.1f} steps/s, {:.0f} us CPU/step/process", n,
-                     row.barrier->steps_per_s(), row.barrier->cpu_us_per_step_per_process());
-      } catch (const ffsim::RuntimeError& e) {
-        row.errors.push_back(fmt::format("barrier: {}", e.what()));
-        spdlog::error("N={} barrier: {}", n, e.what());
+    // The row is the round with the median ratio; every round's ratio is printed with it.
+    std::vector<std::size_t> order;
+    std::vector<double> ratios;
+    for (std::size_t i = 0; i < rounds.size(); ++i) {
+      if (const auto r = rounds[i].ratio()) {
+        order.push_back(i);
+        ratios.push_back(*r);
       }
     }
-    if (o.keep_temp) spdlog::info("kept {}", tmp.path());
+    std::sort(order.begin(), order.end(),
+              [&](auto a, auto b) { return *rounds[a].ratio() < *rounds[b].ratio(); });
+    Row row = order.empty() ? std::move(rounds.back()) : std::move(rounds[order[order.size() / 2]]);
+    for (const auto& r : rounds)
+      if (&r != &row) row.errors.insert(row.errors.end(), r.errors.begin(), r.errors.end());
+    row.round_ratios = ratios;
     rows.push_back(std::move(row));
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -326,6 +366,11 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->capture_default_str();
   app.add_option("--steps", o.steps, "measured steps of each full run (multiple of 600)")
+      ->capture_default_str();
+  app.add_option(
+         "--rounds", o.rounds,
+         "rounds of (full, barrier) per N; the median round by ratio is reported, every ratio printed")
+      ->check(CLI::Range(1, 15))
       ->capture_default_str();
   app.add_option("--barrier-steps", o.barrier_steps, "measured steps of each barrier run")
       ->check(CLI::PositiveNumber)

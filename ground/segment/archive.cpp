@@ -45,7 +45,8 @@ enum TableIndex : std::size_t {
   kTableCount
 };
 
-constexpr std::array<std::string_view, 1> kRangeSkip = {"links"};
+// NavState.links go to range_measurement, one row per link, not into nav_state.
+constexpr std::array<std::string_view, 1> kNavSkip = {"links"};
 constexpr std::array<std::string_view, 4> kCommandExtra = {"issued_step", "status", "status_step", "reason"};
 
 std::vector<Column> concat(std::vector<Column> a, const std::vector<Column>& b) {
@@ -58,9 +59,10 @@ const std::vector<TableDef>& table_defs() {
     std::vector<TableDef> t(kTableCount);
     t[kHousekeeping] = {"housekeeping", columns::columns_of<Housekeeping>(), {"sc_id", "step"}};
     t[kRange] = {"range_measurement",
-                 concat(columns::columns_of<RangeMeasurement>(kRangeSkip), columns::columns_of<RangeLink>()),
+                 concat({{"from_id", SqlType::integer}, {"step", SqlType::integer}, {"t", SqlType::real}},
+                        columns::columns_of<RangeLink>()),
                  {"from_id", "step", "to_id"}};
-    t[kNav] = {"nav_state", columns::columns_of<NavState>(), {"sc_id", "step"}};
+    t[kNav] = {"nav_state", columns::columns_of<NavState>(kNavSkip), {"sc_id", "step"}};
     t[kTruth] = {"truth_state", columns::columns_of<TruthState>(), {"sc_id", "step"}};
     t[kManeuver] = {"maneuver", columns::columns_of<ManeuverReport>(), {"sc_id", "step", "maneuver_id"}};
     t[kChief] = {"chief_assignment", columns::columns_of<ChiefAssignment>(), {"formation_id", "epoch"}};
@@ -483,31 +485,24 @@ void Archive::insert(const Housekeeping& hk) {
   row_written();
 }
 
-void Archive::insert(const RangeMeasurement& range) {
-  require_writable("insert range_measurement");
-  begin_if_needed();
-  std::vector<Value> v;
-  columns::append_values(range, v, kRangeSkip);
-  const std::size_t head = v.size();
-  for (const auto& link : range.links()) {
-    v.resize(head);
-    columns::append_values(link, v);
-    FFSIM_ARCHIVE_INSERT(kRange, v);
-    ++pending_rows_;
-  }
-  pending_marks_.push_back({PendingMark::Kind::spacecraft, range.from_id(), range.step(), part::range, {}});
-  row_written();
-}
-
 void Archive::insert(const NavState& nav) {
   require_writable("insert nav_state");
   begin_if_needed();
   std::vector<Value> v;
   v.reserve(table_defs()[kNav].columns.size());
-  columns::append_values(nav, v);
+  columns::append_values(nav, v, kNavSkip);
   FFSIM_ARCHIVE_INSERT(kNav, v);
-  pending_marks_.push_back({PendingMark::Kind::spacecraft, nav.sc_id(), nav.step(), part::nav, {}});
   ++pending_rows_;
+  for (const auto& link : nav.links()) {
+    v.clear();
+    v.push_back(std::int64_t{nav.sc_id()});
+    v.push_back(static_cast<std::int64_t>(nav.step()));
+    v.push_back(nav.t());
+    columns::append_values(link, v);
+    FFSIM_ARCHIVE_INSERT(kRange, v);
+    ++pending_rows_;
+  }
+  pending_marks_.push_back({PendingMark::Kind::spacecraft, nav.sc_id(), nav.step(), part::nav, {}});
   row_written();
 }
 
@@ -520,6 +515,10 @@ void Archive::insert(const TruthState& truth) {
   pending_marks_.push_back({PendingMark::Kind::world_truth, truth.sc_id(), truth.step(), 0, {}});
   ++pending_rows_;
   row_written();
+}
+
+void Archive::insert(const TruthFrame& frame) {
+  for (const auto& one : frame.spacecraft()) insert(one);
 }
 
 void Archive::insert(const StepStatus& status) {

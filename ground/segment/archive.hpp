@@ -93,9 +93,9 @@ class Archive {
   void set_run_info(const std::string& key, const std::string& value);
 
   void insert(const Housekeeping& hk);
-  void insert(const RangeMeasurement& range);  // one row per link; the sample counts for the watermark
-  void insert(const NavState& nav);
+  void insert(const NavState& nav);  // a nav_state row, and a range_measurement row per link
   void insert(const TruthState& truth);
+  void insert(const TruthFrame& frame);  // a truth_state row per spacecraft
   void insert(const ManeuverReport& maneuver);
   void insert(const ChiefAssignment& assignment);
   void insert(const FormationGuidance& guidance);

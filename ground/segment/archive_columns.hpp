@@ -73,7 +73,7 @@ template <class Sink>
 struct Walker {
   Sink& sink;
   std::string prefix;
-  std::span<const std::string_view> skip;  // top-level fields left out (e.g. RangeMeasurement.links)
+  std::span<const std::string_view> skip;  // top-level fields left out (e.g. NavState.links)
 
   template <class X>
   void field(const reflect::FieldInfo& info, const X& value) {

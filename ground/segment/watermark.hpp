@@ -4,8 +4,8 @@
 // lies past it after a ground restart. Pure bookkeeping, no SQLite: the archive feeds it the parts it
 // committed.
 //
-// A spacecraft step is complete when every required part (Housekeeping, NavState, the RangeMeasurement
-// sample, whatever its number of links) is committed. A world step (source WORLD_SOURCE_ID) is complete when
+// A spacecraft step is complete when every required part (Housekeeping, and NavState with its range links,
+// whatever their number) is committed. A world step (source WORLD_SOURCE_ID) is complete when
 // its StepStatus is committed and a TruthState for every spacecraft live in it. Steps count from 0; a
 // restored watermark resumes at S + 1. Parts of steps at or below the watermark are ignored.
 #include <cstdint>
@@ -25,8 +25,7 @@ struct Watermark {
 namespace part {
 inline constexpr std::uint8_t housekeeping = 1;
 inline constexpr std::uint8_t nav = 2;
-inline constexpr std::uint8_t range = 4;
-inline constexpr std::uint8_t all_spacecraft = housekeeping | nav | range;
+inline constexpr std::uint8_t all_spacecraft = housekeeping | nav;
 }  // namespace part
 
 class WatermarkTracker {

@@ -1,5 +1,7 @@
 #include "services/bus/endpoint.hpp"
 
+#include <algorithm>
+
 namespace ffsim::bus::detail {
 
 const TopicRow& require_topic(std::string_view name, std::string_view type) {
@@ -15,9 +17,12 @@ const TopicRow& require_topic(std::string_view name, std::string_view type) {
 }
 
 void require_partition(const TopicRow& row, const std::string& partition) {
-  if (row.partition == PartitionRule::per_spacecraft && !partition.starts_with("sc/")) {
+  if (row.partition != PartitionRule::per_spacecraft) return;
+  const auto names = split_partitions(partition);
+  const bool ok = !names.empty() && std::all_of(names.begin(), names.end(),
+                                                [](const std::string& n) { return n.starts_with("sc/"); });
+  if (!ok)
     throw DdsError(fmt::format("topic {} is per spacecraft: its endpoints need partition sc/<id>", row.name));
-  }
 }
 
 int wait_for_matched(const std::atomic<int>& matched, int count, std::chrono::milliseconds timeout) {

@@ -13,6 +13,7 @@
 #include <fastdds/dds/log/Log.hpp>
 
 #include "services/bus/error.hpp"
+#include "services/bus/topics.hpp"
 
 namespace ffsim::bus {
 namespace dds = eprosima::fastdds::dds;
@@ -187,7 +188,7 @@ dds::Publisher& Participant::publisher(const std::string& partition) {
 dds::Subscriber& Participant::subscriber(const std::string& partition) {
   if (auto it = subscribers_.find(partition); it != subscribers_.end()) return *it->second;
   dds::SubscriberQos qos = dds::SUBSCRIBER_QOS_DEFAULT;
-  if (!partition.empty()) qos.partition().push_back(partition.c_str());
+  for (const auto& name : split_partitions(partition)) qos.partition().push_back(name.c_str());
   auto* s = participant_->create_subscriber(qos);
   if (s == nullptr) throw DdsError(fmt::format("cannot create subscriber (partition '{}')", partition));
   subscribers_.emplace(partition, s);

@@ -21,7 +21,8 @@ eprosima::fastrtps::Duration_t duration(double seconds) {
 }
 
 template <class Qos>
-void apply_common(Qos& q, const QosSpec& s, std::int32_t depth, std::int32_t per_instance, std::int32_t total) {
+void apply_common(Qos& q, const QosSpec& s, std::int32_t depth, std::int32_t per_instance,
+                  std::int32_t total) {
   q.reliability().kind = s.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
   q.durability().kind =
       s.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
@@ -31,6 +32,11 @@ void apply_common(Qos& q, const QosSpec& s, std::int32_t depth, std::int32_t per
   q.resource_limits().max_samples_per_instance = per_instance;
   q.resource_limits().max_samples = total;
   q.resource_limits().allocated_samples = std::min(total, 64);
+  // No data-sharing delivery (Fast DDS's default for unkeyed bounded types): its shared pool is not reused
+  // until every data-sharing reader has taken a sample, so one reader that stops taking (a stalled tool, a
+  // starved process) blocked the world's StepStatus writer after 257 steps and failed the run. User data go
+  // through the SHM transport, where a slow reader only costs itself.
+  q.data_sharing().off();
 }
 
 }  // namespace

@@ -42,7 +42,8 @@ std::string endpoint_qos_xml(const QosSpec& s, bool writer) {
       total, s.max_instances, per_instance, std::min(total, 64));
   x += fmt::format(
       "      <qos>\n        <reliability><kind>{}</kind></reliability>\n"
-      "        <durability><kind>{}</kind></durability>\n      </qos>\n",
+      "        <durability><kind>{}</kind></durability>\n"
+      "        <data_sharing><kind>OFF</kind></data_sharing>\n      </qos>\n",
       s.reliable ? "RELIABLE" : "BEST_EFFORT", s.transient_local ? "TRANSIENT_LOCAL" : "VOLATILE");
   if (writer) {
     x += fmt::format("      <times><heartbeatPeriod>{}</heartbeatPeriod></times>\n",

@@ -2,7 +2,10 @@
 // A buffer of step-stamped samples keyed by (id, step), with bounded waits for a given step (DESIGN §4).
 // DDS does not order samples across writers or topics, so lockstep code never relies on arrival order: a
 // reader callback puts every sample here and the step loop waits for exactly the (id, step) pairs it needs.
-// Thread safety: every member may be called from any thread (listener threads put, the step loop waits).
+// Thread safety: every member may be called from any thread (listener threads put, the step loop waits); at
+// most one thread waits at a time. A put wakes the waiter only when the last sample it waits for arrives:
+// waking it for every sample cost a context switch per peer per step (measured in bench/lockstep).
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -28,12 +31,15 @@ class StepBuffer {
 
   // Stores a sample; a second sample for the same (id, step) replaces the first.
   void put(std::uint32_t id, std::uint64_t step, T sample) {
+    bool complete = false;
     {
       std::lock_guard lock(mutex_);
       if (step < floor_) return;
-      samples_.insert_or_assign(Key{step, id}, std::move(sample));
+      const bool fresh = samples_.insert_or_assign(Key{step, id}, std::move(sample)).second;
+      if (fresh && waiting_ && step == want_step_ && std::find(want_.begin(), want_.end(), id) != want_.end())
+        complete = --want_missing_ == 0;
     }
-    changed_.notify_all();
+    if (complete) changed_.notify_all();
   }
 
   // Wakes waiters so that they re-evaluate their give-up predicate (e.g. after a member was dropped).
@@ -50,6 +56,8 @@ class StepBuffer {
   std::optional<T> wait_for(std::uint32_t id, std::uint64_t step, Clock::time_point deadline) {
     std::unique_lock lock(mutex_);
     const Key key{step, id};
+    const std::uint32_t ids[] = {id};
+    const Wanted wanted(*this, ids, step);
     changed_.wait_until(lock, deadline, [&] { return samples_.contains(key); });
     const auto it = samples_.find(key);
     if (it == samples_.end()) return std::nullopt;
@@ -67,6 +75,7 @@ class StepBuffer {
       }
       return true;
     };
+    const Wanted wanted(*this, ids, step);
     changed_.wait_until(lock, deadline, settled);
     Gathered out;
     for (auto id : ids) {
@@ -94,10 +103,33 @@ class StepBuffer {
 
  private:
   using Key = std::pair<std::uint64_t, std::uint32_t>;  // (step, id): ordered by step for drop_before
+
+  // What the waiting thread waits for, registered under the mutex for the span of one wait.
+  class Wanted {
+   public:
+    Wanted(StepBuffer& b, std::span<const std::uint32_t> ids, std::uint64_t step) : b_(b) {
+      b_.waiting_ = true;
+      b_.want_step_ = step;
+      b_.want_.assign(ids.begin(), ids.end());
+      b_.want_missing_ = 0;
+      for (auto id : ids) b_.want_missing_ += b_.samples_.contains(Key{step, id}) ? 0 : 1;
+    }
+    ~Wanted() { b_.waiting_ = false; }
+    Wanted(const Wanted&) = delete;
+    Wanted& operator=(const Wanted&) = delete;
+
+   private:
+    StepBuffer& b_;
+  };
+
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::map<Key, T> samples_;
   std::uint64_t floor_ = 0;
+  bool waiting_ = false;
+  std::uint64_t want_step_ = 0;
+  std::vector<std::uint32_t> want_;
+  std::size_t want_missing_ = 0;
 };
 
 }  // namespace ffsim::bus

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "services/bus/qos_table.hpp"
 
@@ -33,13 +34,11 @@ inline constexpr std::string_view actuation = "ffsim/sim/actuation";
 inline constexpr std::string_view step_status = "ffsim/sim/step_status";
 inline constexpr std::string_view ground_step = "ffsim/sim/ground_step";
 inline constexpr std::string_view truth = "ffsim/sim/truth";
-inline constexpr std::string_view range = "ffsim/formation/range";
 inline constexpr std::string_view nav = "ffsim/formation/nav";
 inline constexpr std::string_view housekeeping = "ffsim/tm/housekeeping";
 inline constexpr std::string_view maneuver = "ffsim/tm/maneuver";
 inline constexpr std::string_view ack = "ffsim/tm/ack";
 inline constexpr std::string_view playback_housekeeping = "ffsim/tm/playback/housekeeping";
-inline constexpr std::string_view playback_range = "ffsim/tm/playback/range";
 inline constexpr std::string_view playback_nav = "ffsim/tm/playback/nav";
 inline constexpr std::string_view playback_maneuver = "ffsim/tm/playback/maneuver";
 inline constexpr std::string_view playback_truth = "ffsim/tm/playback/truth";
@@ -53,7 +52,7 @@ inline constexpr std::string_view console_reply = "ffsim/console/reply";
 
 // Ready is transient-local (not lockstep as DESIGN once said) so a member's Ready is not lost when the
 // world's reader matches after it was written.
-inline constexpr std::array<TopicRow, 22> kTopics{{
+inline constexpr std::array<TopicRow, 20> kTopics{{
     {topic::ready, "ffsim::Ready", "kind, id", QosRow::state, QosRow::state, PartitionRule::none,
      "every member", "world"},
     {topic::sensors, "ffsim::SensorFrame", "sc_id", QosRow::lockstep, QosRow::lockstep,
@@ -64,12 +63,11 @@ inline constexpr std::array<TopicRow, 22> kTopics{{
      "world", "all"},
     {topic::ground_step, "ffsim::GroundStep", "", QosRow::lockstep, QosRow::lockstep, PartitionRule::none,
      "ground", "world"},
-    {topic::truth, "ffsim::TruthState", "sc_id", QosRow::lockstep, QosRow::lockstep, PartitionRule::none,
-     "world", "ground (never flight software)"},
-    {topic::range, "ffsim::RangeMeasurement", "from_id", QosRow::lockstep, QosRow::lockstep,
-     PartitionRule::none, "spacecraft", "peers, ground"},
-    {topic::nav, "ffsim::NavState", "sc_id", QosRow::lockstep, QosRow::lockstep, PartitionRule::none,
-     "spacecraft", "peers, ground"},
+    {topic::truth, "ffsim::TruthFrame", "", QosRow::lockstep, QosRow::lockstep, PartitionRule::none, "world",
+     "ground (never flight software)"},
+    {topic::nav, "ffsim::NavState", "sc_id", QosRow::lockstep, QosRow::lockstep,
+     PartitionRule::per_spacecraft, "spacecraft (in its partition sc/<id>)",
+     "peers (their partitions: never our own sample), ground (sc/*)"},
     {topic::housekeeping, "ffsim::Housekeeping", "sc_id", QosRow::state, QosRow::state, PartitionRule::none,
      "spacecraft", "ground, console"},
     {topic::maneuver, "ffsim::ManeuverReport", "sc_id", QosRow::state, QosRow::state, PartitionRule::none,
@@ -78,13 +76,11 @@ inline constexpr std::array<TopicRow, 22> kTopics{{
      PartitionRule::per_spacecraft, "spacecraft", "ground"},
     {topic::playback_housekeeping, "ffsim::Housekeeping", "sc_id", QosRow::command, QosRow::archive_reader,
      PartitionRule::none, "spacecraft", "ground (after a restart)"},
-    {topic::playback_range, "ffsim::RangeMeasurement", "from_id", QosRow::command, QosRow::archive_reader,
-     PartitionRule::none, "spacecraft", "ground (after a restart)"},
     {topic::playback_nav, "ffsim::NavState", "sc_id", QosRow::command, QosRow::archive_reader,
      PartitionRule::none, "spacecraft", "ground (after a restart)"},
     {topic::playback_maneuver, "ffsim::ManeuverReport", "sc_id", QosRow::command, QosRow::archive_reader,
      PartitionRule::none, "spacecraft", "ground (after a restart)"},
-    {topic::playback_truth, "ffsim::TruthState", "sc_id", QosRow::command, QosRow::archive_reader,
+    {topic::playback_truth, "ffsim::TruthFrame", "", QosRow::command, QosRow::archive_reader,
      PartitionRule::none, "world", "ground (after a restart)"},
     {topic::watermark, "ffsim::ArchiveWatermark", "sc_id", QosRow::state, QosRow::state, PartitionRule::none,
      "ground", "spacecraft, world"},
@@ -105,5 +101,10 @@ std::optional<TopicRow> find_topic(std::string_view name);
 
 // Partition name of a spacecraft: sc/<id>.
 std::string spacecraft_partition(std::uint32_t sc_id);
+
+// An endpoint's partitions are one string, names separated by commas ("sc/2,sc/3"; "" = the default
+// partition): a spacecraft reads its peers' NavState in their partitions, so never its own sample.
+std::vector<std::string> split_partitions(const std::string& partitions);
+std::string spacecraft_partitions(const std::vector<std::uint32_t>& sc_ids);
 
 }  // namespace ffsim::bus

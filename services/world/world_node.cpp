@@ -132,7 +132,7 @@ ffsim::SensorFrame to_wire(const SensorOutput& so, std::uint64_t k, double t,
   return f;
 }
 
-ffsim::TruthState to_wire(const TruthOutput& t, std::uint64_t k, double time) {
+ffsim::TruthState truth_of(const TruthOutput& t, std::uint64_t k, double time) {
   ffsim::TruthState s;
   s.sc_id(t.sc_id);
   s.step(k);
@@ -167,7 +167,7 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
     sensors[id] = std::make_unique<bus::Writer<ffsim::SensorFrame>>(participant, bus::topic::sensors,
                                                                     bus::EndpointOptions::for_spacecraft(id));
   }
-  bus::Writer<ffsim::TruthState> truth(participant, bus::topic::truth);
+  bus::Writer<ffsim::TruthFrame> truth(participant, bus::topic::truth);
   bus::Writer<ffsim::StepStatus> status(participant, bus::topic::step_status);
 
   std::atomic<std::uint64_t> foreign{0};
@@ -223,10 +223,8 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
   }
   if (actuation_reader.wait_for_matched(n, ready_timeout) < n)
     throw bus::Timeout("actuation writers unmatched");
-  const int status_readers = n + (o.expect_ground ? 1 : 0);
-  if (status.wait_for_matched(status_readers, ready_timeout) < status_readers) {
-    throw bus::Timeout("step_status readers unmatched");
-  }
+  if (o.expect_ground && status.wait_for_matched(1, ready_timeout) < 1)
+    throw bus::Timeout("step_status reader (ground) unmatched");
   bool ground_present = o.expect_ground;
   if (ground_present) {
     const auto until = Clock::now() + ready_timeout;
@@ -260,6 +258,14 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
     dropped.push_back(d);
     summary.dropped.insert(id);
     live.erase(std::remove(live.begin(), live.end(), id), live.end());
+    // Spacecraft do not read StepStatus: a dropped one still alive learns it from this last frame.
+    ffsim::SensorFrame notice;
+    notice.sc_id(id);
+    notice.step(k);
+    notice.t(core.t_s());
+    notice.live_ids(live);
+    notice.dropped(true);
+    sensors.at(id)->write(notice);
     spdlog::warn("member dropped k={} sc={} reason={}", k, id,
                  reason == ffsim::DROP_TIMEOUT ? "timeout" : "participant_lost");
   };
@@ -283,11 +289,15 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
       }
     }
     const auto chief = decisions.chief_at(k, fallback_chief);
+    ffsim::TruthFrame tf;
+    tf.step(k);
+    tf.t(t);
     for (auto id : live) {
       sensors.at(id)->write(
           to_wire(core.sensors(id, live), k, t, live, chief, decisions.guidance_version_at(id, k)));
-      truth.write(to_wire(core.truth(id), k, t));
+      tf.spacecraft().push_back(truth_of(core.truth(id), k, t));
     }
+    truth.write(tf);
     const auto gathered = actuations.wait_for_all(live, k, Clock::now() + member_timeout,
                                                   [&](std::uint32_t id) { return lost.spacecraft(id); });
     std::map<std::uint32_t, ThrustCommand> commands;

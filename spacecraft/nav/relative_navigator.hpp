@@ -92,7 +92,7 @@ struct PeerStepInputs {
   GnssFix own_fix;                                   // own raw fix of step k−1
   ChiefData chief;                                   // chief's NavState of step k−1
   std::span<const PartnerEstimate> partners;         // non-chief partners' NavState(k−1)
-  std::span<const RangeObservation> ranges_to_self;  // partners' RangeMeasurement(k−1) links to us
+  std::span<const RangeObservation> ranges_to_self;  // partners' NavState(k−1) range links to us
                                                      // (partner_id = the measuring spacecraft)
 };
 

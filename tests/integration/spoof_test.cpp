@@ -1,7 +1,7 @@
 // Spoofing and bad values on the formation topics (issue 5, Done when): while a demo run goes on, two rogue
-// participants join and publish NavState and RangeMeasurement for spacecraft that exist — one announcing
-// itself as sc 2 (an impostor: sc 2 is taken), one as a tool — with NaN and 1 km-off values. A spacecraft
-// accepts lockstep samples only from the participant that announced that sc_id first
+// participants join and publish NavState (estimates and range links) for spacecraft that exist — one
+// announcing itself as sc 2 (an impostor: sc 2 is taken), one as a tool — with NaN and 1 km-off values. A
+// spacecraft accepts lockstep samples only from the participant that announced that sc_id first
 // (services/bus/participant.cpp, spoken_by()), counts the rest as foreign-rejected, and its estimate does not
 // move: the run's navigation, range, truth and manoeuvre tables are bit-identical to a run without rogues
 // (same seed).
@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <thread>
 
@@ -48,14 +50,19 @@ int run_demo(const fs::path& tmp, const std::string& archive) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// A rogue participant: follows the world's StepStatus and publishes, for the next steps, a NavState and a
-// RangeMeasurement about `victim` with 1 km-off and NaN values.
+// The launcher's output of the last run, for a failure message.
+std::string run_output(const fs::path& tmp) {
+  std::ifstream in(tmp / "out.txt");
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// A rogue participant: follows the world's StepStatus and publishes, for the next steps, a NavState about
+// `victim` with 1 km-off and NaN values in its estimates, its GNSS fix and its range links.
 class Rogue {
  public:
   Rogue(bus::PeerIdentity who, int participant_id, std::uint32_t victim)
       : participant_({kDomain, participant_id, std::move(who), false, ""}),
-        nav_(participant_, bus::topic::nav),
-        range_(participant_, bus::topic::range),
+        nav_(participant_, bus::topic::nav, bus::EndpointOptions::for_spacecraft(victim)),
         status_(participant_, bus::topic::step_status,
                 [this](const ffsim::StepStatus& s, const bus::SampleOrigin&) { step_ = s.step(); }),
         victim_(victim) {}
@@ -78,20 +85,15 @@ class Rogue {
       n.rel_valid(true);
       n.chief_id(1);
       n.rel_pos_lvlh_m({bad, bad, bad});
-      nav_.write(n);
-      ffsim::RangeMeasurement r;
-      r.from_id(victim_);
-      r.step(s);
-      r.t(static_cast<double>(s));
       for (std::uint32_t to : {1u, 3u, 4u}) {
         ffsim::RangeLink l;
         l.to_id(to);
         l.valid(true);
         l.range_m(nan ? bad : 500.0 + bad);
         l.range_rate_mps(nan ? bad : 10.0);
-        r.links().push_back(l);
+        n.links().push_back(l);
       }
-      range_.write(r);
+      nav_.write(n);
       ++written_;
     }
   }
@@ -100,7 +102,6 @@ class Rogue {
  private:
   bus::Participant participant_;
   bus::Writer<ffsim::NavState> nav_;
-  bus::Writer<ffsim::RangeMeasurement> range_;
   bus::Reader<ffsim::StepStatus> status_;
   std::uint32_t victim_;
   std::atomic<std::uint64_t> step_{0};
@@ -111,7 +112,7 @@ class Rogue {
 TEST(Spoof, RoguesAreRejectedAndTheEstimatesDoNotMove) {
   Tmp tmp;
   const auto clean = (tmp.dir / "clean.db").string();
-  ASSERT_EQ(run_demo(tmp.dir, clean), 0);
+  ASSERT_EQ(run_demo(tmp.dir, clean), 0) << run_output(tmp.dir);
 
   const auto spoofed = (tmp.dir / "spoofed.db").string();
   std::atomic<bool> done{false};
@@ -140,7 +141,7 @@ TEST(Spoof, RoguesAreRejectedAndTheEstimatesDoNotMove) {
     written = impostor.written() + tool.written();
   }
   run.join();
-  ASSERT_EQ(code, 0);
+  ASSERT_EQ(code, 0) << run_output(tmp.dir);
   EXPECT_GT(written, 300u);
 
   const Archive a(clean, {Archive::Mode::read_only});

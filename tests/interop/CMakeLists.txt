@@ -31,7 +31,7 @@ if(FFSIM_BUILD_INTEROP)
   set(isolated ${PROJECT_SOURCE_DIR}/tests/support/isolated.sh)
   set(pair ${CMAKE_CURRENT_SOURCE_DIR}/run_pair.sh)
   # Every type that is carried by a topic (nested-only types are checked inside them).
-  set(FFSIM_TOPIC_TYPES Ready SensorFrame Actuation StepStatus GroundStep TruthState RangeMeasurement NavState
+  set(FFSIM_TOPIC_TYPES Ready SensorFrame Actuation StepStatus GroundStep TruthFrame NavState
                         Housekeeping ManeuverReport CommandAck ArchiveWatermark ChiefAssignment FormationGuidance
                         Command OperatorRequest OperatorReply)
   foreach(t IN LISTS FFSIM_TOPIC_TYPES)

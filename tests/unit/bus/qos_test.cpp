@@ -28,6 +28,11 @@ TEST(Topics, EveryRowNamesAContractTypeOnce) {
   }
   EXPECT_FALSE(find_topic("ffsim/nope").has_value());
   EXPECT_EQ(spacecraft_partition(12), "sc/12");
+  EXPECT_EQ(spacecraft_partitions({2, 13}), "sc/2,sc/13");
+  EXPECT_EQ(split_partitions("sc/2,sc/13"), (std::vector<std::string>{"sc/2", "sc/13"}));
+  EXPECT_EQ(split_partitions("sc/*"), (std::vector<std::string>{"sc/*"}));
+  EXPECT_TRUE(split_partitions("").empty());  // the default partition
+  EXPECT_TRUE(split_partitions(",").empty());
 }
 
 TEST(QosTable, RowsFollowDesign) {
@@ -149,6 +154,10 @@ TEST(QosXml, GeneratedProfileEqualsTheTable) {
     EXPECT_EQ(r.history().kind, rt.history().kind) << s.name;
     EXPECT_EQ(r.history().depth, rt.history().depth) << s.name;
     EXPECT_EQ(r.resource_limits().max_instances, rt.resource_limits().max_instances) << s.name;
+    EXPECT_EQ(w.data_sharing().kind(), fdds::OFF) << s.name;
+    EXPECT_EQ(r.data_sharing().kind(), fdds::OFF) << s.name;
+    EXPECT_EQ(wt.data_sharing().kind(), fdds::OFF) << s.name;
+    EXPECT_EQ(rt.data_sharing().kind(), fdds::OFF) << s.name;
   }
   participant->delete_contained_entities();
   factory->delete_participant(participant);

@@ -43,27 +43,19 @@ Housekeeping make_hk(std::uint32_t sc, std::uint64_t k) {
   return hk;
 }
 
-RangeMeasurement make_range(std::uint32_t from, std::uint64_t k, std::initializer_list<std::uint32_t> to) {
-  RangeMeasurement r;
-  r.from_id(from);
-  r.step(k);
-  r.t(static_cast<double>(k));
-  for (const auto id : to) {
+NavState make_nav(std::uint32_t sc, std::uint64_t k, std::initializer_list<std::uint32_t> links_to = {}) {
+  NavState n;
+  n.sc_id(sc);
+  n.step(k);
+  n.t(static_cast<double>(k));
+  for (const auto id : links_to) {
     RangeLink link;
     link.to_id(id);
     link.valid(true);
     link.range_m(500.0 + id);
     link.range_rate_mps(0.1 * id);
-    r.links().push_back(link);
+    n.links().push_back(link);
   }
-  return r;
-}
-
-NavState make_nav(std::uint32_t sc, std::uint64_t k) {
-  NavState n;
-  n.sc_id(sc);
-  n.step(k);
-  n.t(static_cast<double>(k));
   n.raw_gnss().valid(true);
   n.raw_gnss().pos_eci_m({7e6, 1.0, 2.0});
   n.abs_valid(true);
@@ -96,17 +88,15 @@ StepStatus make_status(std::uint64_t k, std::initializer_list<std::uint32_t> liv
   return s;
 }
 
-// A spacecraft's full step: the three parts its watermark needs.
+// A spacecraft's full step: the two parts its watermark needs.
 void insert_sc_step(Archive& a, std::uint32_t sc, std::uint64_t k) {
   a.insert(make_hk(sc, k));
-  a.insert(make_nav(sc, k));
-  a.insert(make_range(sc, k, {sc + 1}));
+  a.insert(make_nav(sc, k, {sc + 1}));
 }
 
 void insert_everything(Archive& a) {
   a.insert(make_hk(2, 0));
-  a.insert(make_range(2, 0, {3, 4, 5}));
-  a.insert(make_nav(2, 0));
+  a.insert(make_nav(2, 0, {3, 4, 5}));
   a.insert(make_truth(2, 0));
   ManeuverReport m;
   m.sc_id(2);
@@ -206,7 +196,7 @@ TEST_F(ArchiveTest, WatermarkStopsAtTheFirstGapAndMovesOnlyOnCommit) {
   {
     Archive a(path);
     for (std::uint64_t k : {0, 1, 3}) insert_sc_step(a, 2, k);
-    a.insert(make_hk(3, 0));            // sc 3 step 0 lacks nav and range
+    a.insert(make_hk(3, 0));            // sc 3 step 0 lacks nav (and its links)
     EXPECT_FALSE(a.committed_step(2));  // nothing committed yet
     EXPECT_EQ(a.commit(), (std::vector<Watermark>{{2, 1}}));
     EXPECT_FALSE(a.committed_step(3));
@@ -255,12 +245,12 @@ TEST_F(ArchiveTest, DigestIgnoresInsertOrderAndWallTimesButNotValues) {
   for (std::uint64_t k = 0; k < 5; ++k) {
     for (std::uint32_t sc = 1; sc <= 3; ++sc) {
       a.insert(make_truth(sc, k));
-      a.insert(make_range(sc, k, {1, 2, 3}));
+      a.insert(make_nav(sc, k, {1, 2, 3}));
     }
   }
   for (std::uint64_t k = 5; k-- > 0;) {
     for (std::uint32_t sc = 3; sc >= 1; --sc) {
-      b.insert(make_range(sc, k, {3, 2, 1}));
+      b.insert(make_nav(sc, k, {3, 2, 1}));
       b.insert(make_truth(sc, k));
     }
   }
@@ -275,7 +265,7 @@ TEST_F(ArchiveTest, DigestIgnoresInsertOrderAndWallTimesButNotValues) {
       auto truth = make_truth(sc, k);
       if (sc == 2 && k == 3) truth.mass_kg(std::nextafter(truth.mass_kg(), 0.0));  // one ulp
       c.insert(truth);
-      c.insert(make_range(sc, k, {1, 2, 3}));
+      c.insert(make_nav(sc, k, {1, 2, 3}));
     }
   }
   c.commit();

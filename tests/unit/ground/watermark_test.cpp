@@ -10,10 +10,10 @@ namespace {
 
 TEST(WatermarkTracker, SpacecraftStepNeedsEveryPart) {
   WatermarkTracker w;
-  w.mark_spacecraft(2, 0, part::housekeeping | part::nav);
+  w.mark_spacecraft(2, 0, part::housekeeping);
   EXPECT_TRUE(w.advance().empty());
   EXPECT_FALSE(w.committed_step(2));
-  w.mark_spacecraft(2, 0, part::range);
+  w.mark_spacecraft(2, 0, part::nav);
   EXPECT_EQ(w.advance(), (std::vector<Watermark>{{2, 0}}));
   EXPECT_EQ(w.committed_step(2), 0u);
 }
