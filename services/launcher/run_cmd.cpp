@@ -216,7 +216,16 @@ int run(const RunOptions& o) {
   std::string buffer;
   const auto wall0 = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point world_done{};
-  bool terminated = false;
+  bool terminated = false, force_killed = false;
+  std::chrono::steady_clock::time_point terminated_at{};
+  // SIGTERM to every member still running; one that has not exited 5 s later is SIGKILLed (a process can hang
+  // inside Fast DDS's participant teardown, seen after a peer vanished mid-run), so `ffsim run` always ends.
+  const auto terminate_all = [&] {
+    for (auto& c : children)
+      if (!c.exited) ::kill(c.pid, SIGTERM);
+    terminated = true;
+    terminated_at = std::chrono::steady_clock::now();
+  };
   auto all_exited = [&] {
     for (const auto& c : children)
       if (!c.exited) return false;
@@ -225,9 +234,16 @@ int run(const RunOptions& o) {
   while (!all_exited()) {
     if (interrupted && !terminated) {
       spdlog::warn("interrupted: stopping every process");
-      for (auto& c : children)
-        if (!c.exited) ::kill(c.pid, SIGTERM);
-      terminated = true;
+      terminate_all();
+    }
+    if (terminated && !force_killed &&
+        std::chrono::steady_clock::now() - terminated_at > std::chrono::seconds(5)) {
+      for (auto& c : children) {
+        if (c.exited) continue;
+        spdlog::error("process {} (pid {}) did not stop 5 s after SIGTERM: killed", c.name, c.pid);
+        ::kill(c.pid, SIGKILL);
+      }
+      force_killed = true;
     }
     if (world.out_fd >= 0) {
       pollfd p{world.out_fd, POLLIN, 0};
@@ -267,9 +283,7 @@ int run(const RunOptions& o) {
     // Members still running 15 s after the world ended are stopped.
     if (world.exited && !terminated &&
         std::chrono::steady_clock::now() - world_done > std::chrono::seconds(15)) {
-      for (auto& c : children)
-        if (!c.exited) ::kill(c.pid, SIGTERM);
-      terminated = true;
+      terminate_all();
     }
   }
   if (tty) std::fprintf(stderr, "\n");

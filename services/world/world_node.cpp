@@ -258,14 +258,7 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
     dropped.push_back(d);
     summary.dropped.insert(id);
     live.erase(std::remove(live.begin(), live.end(), id), live.end());
-    // Spacecraft do not read StepStatus: a dropped one still alive learns it from this last frame.
-    ffsim::SensorFrame notice;
-    notice.sc_id(id);
-    notice.step(k);
-    notice.t(core.t_s());
-    notice.live_ids(live);
-    notice.dropped(true);
-    sensors.at(id)->write(notice);
+
     spdlog::warn("member dropped k={} sc={} reason={}", k, id,
                  reason == ffsim::DROP_TIMEOUT ? "timeout" : "participant_lost");
   };
@@ -289,6 +282,18 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
       }
     }
     const auto chief = decisions.chief_at(k, fallback_chief);
+    // Spacecraft do not read StepStatus: a dropped one learns it from a frame flagged `dropped`, sent every
+    // step, since one stalled past its participant lease is unmatched and misses a single notice (it matches
+    // again when it runs); to a spacecraft that is gone it costs no delivery.
+    for (const auto id : summary.dropped) {
+      ffsim::SensorFrame notice;
+      notice.sc_id(id);
+      notice.step(k);
+      notice.t(t);
+      notice.live_ids(live);
+      notice.dropped(true);
+      sensors.at(id)->write(notice);
+    }
     ffsim::TruthFrame tf;
     tf.step(k);
     tf.t(t);

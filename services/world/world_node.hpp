@@ -6,7 +6,7 @@
 //                   ffsim/ground/guidance
 // Step k: SensorFrame(k) to each live spacecraft (truth at t_k, live set, chief and guidance in force) and
 // TruthFrame(k); wait for Actuation(k) from every live spacecraft (bounded: member_timeout_s, or at once when
-// its participant disappears: dropped, told so by a last SensorFrame flagged `dropped`); integrate to
+// its participant disappears: dropped, then sent a SensorFrame flagged `dropped` each step); integrate to
 // t_(k+1); StepStatus(k) (to the ground and consoles); on a decision step wait for
 // GroundStep(k) (bounded; without it the ground is absent).
 #include <atomic>

@@ -4,12 +4,15 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -132,6 +135,69 @@ TEST(Run, KilledDeputyIsDroppedAndTheRunCompletes) {
   // The event table records the scripted kill and the drop.
   EXPECT_EQ(count(a, "SELECT COUNT(*) FROM event WHERE kind = 'kill_spacecraft' AND step = 60"), 1);
   EXPECT_EQ(count(a, "SELECT COUNT(*) FROM event WHERE kind = 'member_dropped' AND detail LIKE 'sc=3 %'"), 1);
+}
+
+// A spacecraft that stalls past lockstep.member_timeout_s is dropped; when it runs again it learns so from
+// the world's last SensorFrame (flagged `dropped`: spacecraft do not read StepStatus), goes to safe mode and
+// exits 3, while the others finish the run (DESIGN §4).
+TEST(Run, StalledDeputyIsDroppedAndExitsThreeWhenItWakes) {
+  Tmp tmp;
+  const auto archive = tmp.dir / "s.db";
+  const auto runs = tmp.dir / "runs";
+  Outcome r;
+  std::thread run([&] {
+    r = run_ffsim("run " + demo() + " --set duration_s=160 --set lockstep.member_timeout_s=1 --realtime 20 " +
+                      "--runs-dir " + runs.string() + " --archive " + archive.string(),
+                  tmp.dir);
+  });
+  // sc 3's pid from runs/<id>/run.json, written when the processes start.
+  pid_t pid = 0;
+  bool stopped = false;
+  struct Cleanup {  // on every way out: never leave sc 3 stopped, never leave the run thread unjoined
+    std::thread& run;
+    const pid_t& pid;
+    const bool& stopped;
+    ~Cleanup() {
+      if (stopped) ::kill(pid, SIGCONT);
+      if (run.joinable()) run.join();
+    }
+  } cleanup{run, pid, stopped};
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (pid == 0 && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::error_code ec;
+    if (!fs::exists(runs, ec)) continue;
+    for (const auto& d : fs::directory_iterator(runs, ec)) {
+      std::ifstream in(d.path() / "run.json");
+      const std::string text((std::istreambuf_iterator<char>(in)), {});
+      std::smatch m;
+      if (std::regex_search(text, m, std::regex("\"sc-3\": ([0-9]+)"))) pid = std::stoi(m[1]);
+    }
+  }
+  ASSERT_GT(pid, 0) << "no run.json with sc-3";
+  std::this_thread::sleep_for(std::chrono::seconds(3));  // past the Ready handshake, stepping at 20 steps/s
+  ASSERT_EQ(::kill(pid, SIGSTOP), 0);
+  stopped = true;
+  // Longer than member_timeout_s: the world drops it for the timeout (before the 2 s participant lease can
+  // run out), then sends it a frame flagged `dropped` every step.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1600));
+  ::kill(pid, SIGCONT);
+  stopped = false;
+  run.join();
+  EXPECT_NE(r.exit_code, 0) << "a spacecraft exited 3: the run reports a failed process";
+  EXPECT_NE(r.output.find("process sc-3 (pid " + std::to_string(pid) + ") exited with 3"), std::string::npos)
+      << r.output;
+  // The run reaches its end. (With a 1 s member timeout a peer can be dropped too: when sc 3 exits, a write
+  // to it can stall about a second inside Fast DDS's shared-memory transport; the default timeout is 10 s.)
+  Archive a(archive.string(), {Archive::Mode::read_only});
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM step_status"), 160);
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM housekeeping WHERE sc_id = 1"), 160) << "the chief finishes";
+  EXPECT_LT(count(a, "SELECT COUNT(*) FROM housekeeping WHERE sc_id = 3"), 160);
+  const auto last =
+      a.query("SELECT dropped, deterministic FROM step_status ORDER BY step DESC", 1).rows.at(0);
+  EXPECT_NE(last[0].find("\"id\":3"), std::string::npos) << last[0];
+  EXPECT_NE(last[0].find("\"reason\":1"), std::string::npos) << "DROP_TIMEOUT: " << last[0];
+  EXPECT_EQ(last[1], "0") << "a wall-clock bound fired: the run is not deterministic";
 }
 
 namespace {
