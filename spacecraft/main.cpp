@@ -5,6 +5,9 @@
 // independent participants, exactly as with K processes.
 
 #include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -76,6 +79,23 @@ int main(int argc, char** argv) {
   }
   const std::atomic<bool>& stop = ffsim::cli::install_stop_signals();
   std::vector<int> codes(cfgs.size(), 1);
+  // Once every spacecraft's step loop is done, the DDS teardown gets 10 s: Fast DDS 2.9 was seen to deadlock
+  // in it after a peer vanished (StatefulWriter::matched_reader_remove against the event thread); the process
+  // then leaves with the code it would have had instead of hanging.
+  std::mutex ended_mutex;
+  std::size_t ended = 0;
+  int ended_code = 0;
+  o.on_loop_end = [&](int code) {
+    std::lock_guard lock(ended_mutex);
+    if (rank(code) > rank(ended_code)) ended_code = code;
+    if (++ended < cfgs.size()) return;
+    std::thread([exit_code = ended_code] {
+      std::this_thread::sleep_for(std::chrono::seconds(10));
+      spdlog::error("DDS teardown still running after 10 s: exiting {}", exit_code);
+      spdlog::shutdown();
+      std::_Exit(exit_code);
+    }).detach();
+  };
   auto run_one = [&](std::size_t i) {
     auto opts = o;
     opts.participant_id = participant_ids[i];

@@ -84,7 +84,7 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
   bus::Participant participant(po);
   std::atomic<std::uint32_t> foreign{0};
 
-  std::atomic<bool> dropped{false};  // the world's last frame to us said so (DESIGN §4)
+  std::atomic<bool> dropped{false};  // a frame flagged `dropped` came from the world (DESIGN §4)
   bus::StepBuffer<ffsim::SensorFrame> frames;
   bus::Reader<ffsim::SensorFrame> sensor_reader(
       participant, bus::topic::sensors,
@@ -109,8 +109,8 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     nav_reader.emplace(
         participant, bus::topic::nav,
         [&](const ffsim::NavState& n, const bus::SampleOrigin& origin) {
-          if (n.sc_id() == self) return;
-          if (!bus::spoken_by(origin, "sc", n.sc_id())) return void(++foreign);
+          // Our own samples never reach this reader, so one naming us is foreign too.
+          if (n.sc_id() == self || !bus::spoken_by(origin, "sc", n.sc_id())) return void(++foreign);
           navs.put(n.sc_id(), n.step(), n);
         },
         bus::EndpointOptions{bus::spacecraft_partitions(peer_ids), std::nullopt});
@@ -155,6 +155,14 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
   ready.id(self);
   ready.pid(static_cast<std::uint32_t>(::getpid()));
   bus::announce_ready(ready_writer, ready, req, std::chrono::seconds(30));
+  // Destroyed first on every way out, before the endpoints and the participant: tells main the exit code.
+  struct LoopEnd {
+    const SpacecraftNodeOptions& o;
+    int code = 1;
+    ~LoopEnd() {
+      if (o.on_loop_end) o.on_loop_end(code);
+    }
+  } end{o};
 
   std::uint64_t k = 0;
   for (; k < cfg.steps && !stop; ++k) {
@@ -164,7 +172,7 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     if (got_frame.samples.empty()) {
       if (dropped) break;
       spdlog::error("no SensorFrame k={} within {} s: the world is gone", k, 3 * cfg.member_timeout_s);
-      return 1;
+      return end.code = 1;
     }
     const ffsim::SensorFrame& frame = got_frame.samples.front().second;
     // The chief epoch and guidance version in force must be held (DESIGN §4): wait for them, bounded.
@@ -186,7 +194,7 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
       if (Clock::now() > until) {
         spdlog::error("chief epoch {} / guidance version {} never arrived k={}", frame.chief_epoch(),
                       frame.guidance_version(), k);
-        return 1;
+        return end.code = 1;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
@@ -225,7 +233,7 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     auto out = core.step(in);
     if (!out) {
       spdlog::error("flight software failed k={}: {}", k, out.error().message);
-      return 1;
+      return end.code = 1;
     }
     const double t = frame.t();
     ffsim::NavState ns;
@@ -299,7 +307,7 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
   }
   if (dropped) {
     spdlog::warn("dropped by the world at k={}: safe mode, exiting 3", k);
-    return 3;
+    return end.code = 3;
   }
   // Our last samples must be delivered before the participant goes: the world's last Actuation, the peers'
   // last NavState, and the telemetry of a ground that may lag behind the lockstep.
@@ -310,7 +318,7 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
                      maneuver_writer.wait_for_acknowledgments(ack_timeout);
   if (!acked) spdlog::warn("telemetry not acknowledged by every reader before exit");
   if (foreign > 0) spdlog::warn("foreign samples rejected count={}", foreign.load());
-  return stop ? 1 : 0;
+  return end.code = stop ? 1 : 0;
 }
 
 }  // namespace ffsim::fsw

@@ -8,6 +8,7 @@
 //                   ffsim/tm/maneuver, ffsim/sim/actuation (last: it ends our step), ffsim/sim/ready
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "services/scenario/scenario.hpp"
@@ -20,6 +21,9 @@ struct SpacecraftNodeOptions {
   std::string qos_file;
   bool multi_host = false;
   bool expect_ground = true;
+  // Called with the exit code when the step loop is done, before the DDS endpoints and participant are torn
+  // down (main arms a deadline on the teardown with it: Fast DDS 2.9 can deadlock there).
+  std::function<void(int)> on_loop_end;
 };
 
 // Exit codes: 0 the run ended; 1 the world went away or a step failed; 3 we were dropped (safe mode).

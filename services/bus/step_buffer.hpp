@@ -3,8 +3,8 @@
 // DDS does not order samples across writers or topics, so lockstep code never relies on arrival order: a
 // reader callback puts every sample here and the step loop waits for exactly the (id, step) pairs it needs.
 // Thread safety: every member may be called from any thread (listener threads put, the step loop waits); at
-// most one thread waits at a time. A put wakes the waiter only when the last sample it waits for arrives:
-// waking it for every sample cost a context switch per peer per step (measured in bench/lockstep).
+// most one thread waits at a time. A put wakes the waiter only when the last sample it waits for arrives, not
+// once per sample (one context switch per step instead of one per peer).
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
