@@ -307,8 +307,8 @@ int run_benchmark(Options& o) {
     std::sort(order.begin(), order.end(),
               [&](auto a, auto b) { return *rounds[a].ratio() < *rounds[b].ratio(); });
     Row row = order.empty() ? std::move(rounds.back()) : std::move(rounds[order[order.size() / 2]]);
-    for (const auto& r : rounds)
-      if (&r != &row) row.errors.insert(row.errors.end(), r.errors.begin(), r.errors.end());
+    for (const auto& r : rounds)  // the chosen round's own errors moved with it
+      row.errors.insert(row.errors.end(), r.errors.begin(), r.errors.end());
     row.round_ratios = ratios;
     rows.push_back(std::move(row));
   }
