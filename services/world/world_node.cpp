@@ -258,7 +258,6 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
     dropped.push_back(d);
     summary.dropped.insert(id);
     live.erase(std::remove(live.begin(), live.end(), id), live.end());
-
     spdlog::warn("member dropped k={} sc={} reason={}", k, id,
                  reason == ffsim::DROP_TIMEOUT ? "timeout" : "participant_lost");
   };
