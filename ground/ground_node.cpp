@@ -1,13 +1,16 @@
 #include "ground/ground_node.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <ctime>
 #include <deque>
 #include <limits>
 #include <map>
 #include <mutex>
+#include <numbers>
 #include <set>
 #include <thread>
 #include <variant>
@@ -18,7 +21,10 @@
 
 #include "ground/segment/archive.hpp"
 #include "ground/segment/chief_policy.hpp"
+#include "ground/segment/fuel_policy.hpp"
 #include "ground/segment/health.hpp"
+#include "ground/segment/keep_out.hpp"
+#include "ground/segment/operator_command.hpp"
 #include "services/bus/endpoint.hpp"
 #include "services/bus/ready.hpp"
 
@@ -26,7 +32,7 @@ namespace ffsim::ground {
 namespace {
 using Clock = std::chrono::steady_clock;
 using Sample = std::variant<ffsim::Housekeeping, ffsim::NavState, ffsim::TruthFrame, ffsim::ManeuverReport,
-                            ffsim::StepStatus>;
+                            ffsim::StepStatus, ffsim::CommandAck>;
 
 // Samples from the middleware threads to the archive thread (SQLite is used from one thread). Only samples
 // the loop must act on at once wake it (a StepStatus, a decision step's telemetry, a full batch); the rest
@@ -56,6 +62,25 @@ class Inbox {
   std::condition_variable cv_;
   std::deque<Sample> queue_;
 };
+
+// A command line for the decision step: an operator's OperatorRequest or a scenario's ground_command event.
+struct PendingCommand {
+  std::uint32_t console_id = 0;  // 0: scripted (no reply)
+  std::uint32_t request_id = 0;
+  std::string text;
+  std::string source;  // the event's source: "console-<id>", or "ground" for a scripted one
+};
+
+std::uint8_t command_kind(SpacecraftMode mode) {
+  switch (mode) {
+    case SpacecraftMode::safe:
+      return ffsim::CMD_MODE_SAFE;
+    case SpacecraftMode::standby:
+      return ffsim::CMD_MODE_STANDBY;
+    default:
+      return ffsim::CMD_MODE_KEEP;
+  }
+}
 
 std::string utc_now() {
   const std::time_t now = std::time(nullptr);
@@ -198,6 +223,30 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
     seen_cv.notify_all();
   });
 
+  bus::Reader<ffsim::CommandAck> ack_reader(
+      participant, bus::topic::ack,
+      [&](const ffsim::CommandAck& a, const bus::SampleOrigin& origin) {
+        if (!bus::spoken_by(origin, "sc", a.sc_id())) return void(++foreign);
+        inbox.push(a, false);
+      },
+      nav_qos);
+  // Operator requests wait for the next decision step (DESIGN §4 item 4); any console may ask.
+  std::mutex requests_mutex;
+  std::deque<PendingCommand> requests;
+  bus::Reader<ffsim::OperatorRequest> request_reader(
+      participant, bus::topic::console_request,
+      [&](const ffsim::OperatorRequest& r, const bus::SampleOrigin& origin) {
+        if (!bus::spoken_by(origin, "console", r.console_id())) return void(++foreign);
+        std::lock_guard lock(requests_mutex);
+        requests.push_back(PendingCommand{r.console_id(), r.request_id(), r.text().to_string(),
+                                          fmt::format("console-{}", r.console_id())});
+      });
+  bus::Writer<ffsim::OperatorReply> reply_writer(participant, bus::topic::console_reply);
+  std::map<std::uint32_t, std::unique_ptr<bus::Writer<ffsim::Command>>> command_writers;  // by sc_id
+  for (const auto& sc : s.spacecraft) {
+    command_writers[sc.sc_id] = std::make_unique<bus::Writer<ffsim::Command>>(
+        participant, bus::topic::command, bus::EndpointOptions::for_spacecraft(sc.sc_id));
+  }
   bus::Writer<ffsim::ChiefAssignment> chief_writer(participant, bus::topic::chief);
   bus::Writer<ffsim::FormationGuidance> guidance_writer(participant, bus::topic::guidance);
   bus::Writer<ffsim::GroundStep> ground_step_writer(participant, bus::topic::ground_step);
@@ -205,6 +254,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   bus::Writer<ffsim::Ready> ready_writer(participant, bus::topic::ready);
 
   // Step 0 decisions: the scenario's chief (epoch 1) and every slot (version 1), archived.
+  std::map<std::uint32_t, ffsim::FormationGuidance> guidance_in_force;  // by sc_id
   ffsim::ChiefAssignment chief;
   chief.formation_id(1);
   chief.epoch(1);
@@ -218,6 +268,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
     const auto g = initial_guidance(s, sc);
     guidance_writer.write(g);
     archive.insert(g);
+    guidance_in_force[sc.sc_id] = g;
   }
   archive.commit();
 
@@ -230,6 +281,14 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   req.push_back({"reader ffsim/sim/step_status", [&] { return status_reader.matched(); }, 1});
   req.push_back({"writer ffsim/sim/ground_step", [&] { return ground_step_writer.matched(); }, 1});
   req.push_back({"writer ffsim/ground/chief", [&] { return chief_writer.matched(); }, n + 1});
+  req.push_back({"reader ffsim/tm/ack", [&] { return ack_reader.matched(); }, n});
+  req.push_back({"writer ffsim/ground/command (one per spacecraft)",
+                 [&] {
+                   int m = 0;
+                   for (const auto& [id, w] : command_writers) m += std::min(w->matched(), 1);
+                   return m;
+                 },
+                 n});
   ffsim::Ready ready;
   ready.kind(ffsim::KIND_GROUND);
   ready.id(0);
@@ -281,9 +340,32 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   std::vector<std::uint32_t> status_live = live;
   double status_t = 0.0;
   ffsim::ChiefAssignment chief_in_force = chief;
+  std::uint32_t last_cmd_id = archive.max_cmd_id().value_or(0);
+  // The scenario's ground_command events, carried out at the first decision step at or after their step.
+  std::vector<const scenario::Event*> scripted;
+  for (const auto& e : s.events)
+    if (e.kind == scenario::EventKind::ground_command) scripted.push_back(&e);
+  std::stable_sort(scripted.begin(), scripted.end(), [](auto* a, auto* b) { return a->step < b->step; });
+  std::size_t scripted_done = 0;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> keep_out_pairs;  // pairs in alert at the last decision
+  std::set<std::uint32_t> keep_out_safed;  // commanded to safe mode by keep-out (once each)
+  const double reference_n_radps = std::sqrt(s.earth().mu_m3ps2 / std::pow(s.chief.mean.a_m, 3));
+  const auto reply = [&](const PendingCommand& pc, std::uint8_t status, std::uint64_t effective,
+                         const std::string& text) {
+    if (pc.console_id == 0) return;
+    ffsim::OperatorReply r;
+    r.console_id(pc.console_id);
+    r.request_id(pc.request_id);
+    r.status(status);
+    r.effective_step(effective);
+    r.text(text.substr(0, 1024));
+    reply_writer.write(r);
+  };
   // Decision step k (DESIGN §4, §5): health, then the chief (chief lost → the healthiest spacecraft with the
-  // most fuel, chief_policy.hpp); a decision is effective at k + 1 and is delivered (acknowledged by every
-  // reader, the world among them) before GroundStep(k) lets the world go on.
+  // most fuel, chief_policy.hpp), then the operator's and the scenario's commands in arrival order, then
+  // keep-out (keep_out.hpp: the closing spacecraft of a predicted approach is commanded to safe mode).
+  // Decisions are effective at k + 1 and delivered (acknowledged by every reader, the world among them)
+  // before GroundStep(k) lets the world go on.
   const auto decide = [&](std::uint64_t k) {
     FormationSnapshot snap;
     snap.step = k;
@@ -306,29 +388,167 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
       tm.nav = latest_nav[sc.sc_id];
       snap.spacecraft.push_back(tm);
     }
-    const HealthReport health = assess_health(snap, HealthConfig{});
+    const HealthReport health =
+        assess_health(snap, HealthConfig{s.ground.housekeeping_stale_steps, s.ground.nav_healthy_sigma_m});
+    bool wrote_chief = false, wrote_guidance = false;
+    std::set<std::uint32_t> wrote_command;
+    const auto publish_chief = [&](const ChiefDecision& d) {
+      ffsim::ChiefAssignment a;
+      a.formation_id(snap.formation_id);
+      a.epoch(d.epoch);
+      a.chief_id(d.chief_id);
+      a.reason(d.reason);
+      a.decided_step(k);
+      a.effective_step(k + 1);
+      chief_writer.write(a);
+      archive.insert(a);
+      archive.insert(ArchiveEvent{k, snap.t_s, "ground", "chief_assigned",
+                                  fmt::format("epoch={} to={} from={} reason={} ({})", d.epoch, d.chief_id,
+                                              snap.chief_id, d.reason, d.detail)});
+      spdlog::info("k={} chief epoch {} → sc {} ({}: {})", k, d.epoch, d.chief_id, d.reason, d.detail);
+      chief_in_force = a;
+      snap.chief_id = d.chief_id;
+      snap.chief_epoch = d.epoch;
+      wrote_chief = true;
+    };
+    const auto issue_command = [&](std::uint32_t sc_id, SpacecraftMode mode, const std::string& text) {
+      ffsim::Command c;
+      c.sc_id(sc_id);
+      c.cmd_id(++last_cmd_id);
+      c.effective_step(k + 1);
+      c.kind(command_kind(mode));
+      c.text(text.substr(0, 128));
+      command_writers.at(sc_id)->write(c);
+      archive.insert_command(c, k);
+      wrote_command.insert(sc_id);
+      spdlog::info("k={} command {} to sc {}: {} (effective {})", k, c.cmd_id(), sc_id, text, k + 1);
+      return c.cmd_id();
+    };
+    // New slots for every deputy from k + 1 (formation set): the phase stays continuous unless set.
+    const auto set_formation = [&](const FormationSetCommand& f) -> std::pair<std::uint8_t, std::string> {
+      if (s.formation.geometry != scenario::Geometry::pco && s.formation.geometry != scenario::Geometry::gco)
+        return {ffsim::REPLY_REJECTED, "formation set: only PCO and GCO slots have ρ, phase and rotation"};
+      std::optional<double> alpha_dot;
+      if (f.rotation && !*f.rotation) alpha_dot = 0.0;
+      if (f.rotation && *f.rotation) {
+        if (s.ground.alpha_dot_radps) {
+          alpha_dot = *s.ground.alpha_dot_radps;
+        } else {
+          const auto rates =
+              formation_phase_rates({s.chief.mean.a_m, s.chief.mean.e, s.chief.mean.i_rad}, s.earth());
+          if (!rates) return {ffsim::REPLY_REJECTED, "formation set --rotation: " + rates.error().message};
+          alpha_dot = rates->alpha_dot_radps;  // the book's (10.52)
+        }
+      }
+      for (const auto& p : f.phases) {
+        const auto it = guidance_in_force.find(p.sc_id);
+        if (it == guidance_in_force.end() || it->second.rho_m() == 0.0)
+          return {ffsim::REPLY_REJECTED,
+                  fmt::format("formation set --phase: sc {} has no slot to phase", p.sc_id)};
+      }
+      const double t_e = static_cast<double>(k + 1) * s.dt_s;
+      int changed = 0;
+      for (auto& [id, g] : guidance_in_force) {
+        if (g.rho_m() == 0.0) continue;  // at the reference (the chief): no slot
+        const double rate = alpha_dot.value_or(g.alpha_dot_radps());
+        double alpha_e = g.alpha0_rad() + g.alpha_dot_radps() * (t_e - g.ref_t());
+        for (const auto& p : f.phases)
+          if (p.sc_id == id) alpha_e = p.alpha_deg * std::numbers::pi / 180.0;
+        g.version(g.version() + 1);
+        g.effective_step(k + 1);
+        if (f.rho_m) {
+          g.rho_m(*f.rho_m);
+          g.rho_cross_m(*f.rho_m);
+        }
+        g.alpha_dot_radps(rate);
+        g.alpha0_rad(alpha_e - rate * (t_e - g.ref_t()));
+        guidance_writer.write(g);
+        archive.insert(g);
+        ++changed;
+      }
+      wrote_guidance = changed > 0;
+      return {ffsim::REPLY_OK,
+              fmt::format("{} slot{} from step {}{}", changed, changed == 1 ? "" : "s", k + 1,
+                          alpha_dot ? fmt::format(", α̇ = {:.6g}°/day",
+                                                  *alpha_dot * 86400.0 * 180.0 / std::numbers::pi)
+                                    : "")};
+    };
+    const auto execute = [&](const PendingCommand& pc) -> std::pair<std::uint8_t, std::string> {
+      const auto parsed = parse_operator_command(pc.text);
+      if (!parsed) return {ffsim::REPLY_ERROR, parsed.error().message};
+      if (const auto* c = std::get_if<ChiefAssignCommand>(&*parsed)) {
+        const ChiefDecision d = decide_chief(snap, health, {ChiefTrigger::operator_request, c->sc_id});
+        if (d.outcome != ChiefOutcome::change) return {ffsim::REPLY_REJECTED, d.reason};
+        publish_chief(d);
+        return {ffsim::REPLY_OK,
+                fmt::format("sc {} chief from step {} (epoch {})", d.chief_id, k + 1, d.epoch)};
+      }
+      if (const auto* c = std::get_if<ModeCommand>(&*parsed)) {
+        const auto* h = health.find(c->sc_id);
+        if (h == nullptr)
+          return {ffsim::REPLY_REJECTED, fmt::format("sc {} is not in this formation", c->sc_id)};
+        if (h->lost) return {ffsim::REPLY_REJECTED, fmt::format("sc {} is lost", c->sc_id)};
+        const auto id = issue_command(c->sc_id, c->mode, to_text(*c));
+        return {ffsim::REPLY_OK, fmt::format("command {}: sc {} mode {} from step {}", id, c->sc_id,
+                                             mode_name(c->mode), k + 1)};
+      }
+      return set_formation(std::get<FormationSetCommand>(*parsed));
+    };
+
     const ChiefDecision d = decide_chief(snap, health, {ChiefTrigger::automatic, std::nullopt});
     if (d.outcome == ChiefOutcome::refuse) {
       spdlog::warn("k={} chief decision refused: {} ({})", k, d.reason, d.detail);
       archive.insert(ArchiveEvent{k, snap.t_s, "ground", "chief_refused", d.reason + ": " + d.detail});
     }
-    if (d.outcome != ChiefOutcome::change) return;
-    ffsim::ChiefAssignment a;
-    a.formation_id(snap.formation_id);
-    a.epoch(d.epoch);
-    a.chief_id(d.chief_id);
-    a.reason(d.reason);
-    a.decided_step(k);
-    a.effective_step(k + 1);
-    chief_writer.write(a);
-    archive.insert(a);
-    archive.insert(ArchiveEvent{k, snap.t_s, "ground", "chief_assigned",
-                                fmt::format("epoch={} to={} from={} reason={} ({})", d.epoch, d.chief_id,
-                                            snap.chief_id, d.reason, d.detail)});
-    spdlog::info("k={} chief epoch {} → sc {} ({}: {})", k, d.epoch, d.chief_id, d.reason, d.detail);
-    chief_in_force = a;
-    if (!chief_writer.wait_for_acknowledgments(std::chrono::milliseconds(2000)))
+    if (d.outcome == ChiefOutcome::change) publish_chief(d);
+
+    std::vector<PendingCommand> todo;
+    for (; scripted_done < scripted.size() && scripted[scripted_done]->step <= k; ++scripted_done)
+      todo.push_back({0, 0, scripted[scripted_done]->text, "ground"});
+    {
+      std::lock_guard lock(requests_mutex);
+      todo.insert(todo.end(), requests.begin(), requests.end());
+      requests.clear();
+    }
+    for (const auto& pc : todo) {
+      const auto [status, text] = execute(pc);
+      static constexpr const char* kStatus[] = {"ok", "rejected", "error"};
+      const std::string from = pc.console_id == 0 ? "scenario" : fmt::format("request={}", pc.request_id);
+      archive.insert(ArchiveEvent{k, snap.t_s, pc.source, "operator_command",
+                                  fmt::format("{} '{}' → {}: {}", from, pc.text, kStatus[status], text)});
+      spdlog::log(status == ffsim::REPLY_OK ? spdlog::level::info : spdlog::level::warn,
+                  "k={} {} '{}' → {}: {}", k, pc.source, pc.text, kStatus[status], text);
+      reply(pc, status, status == ffsim::REPLY_OK ? k + 1 : 0, text);
+    }
+
+    // Keep-out: an event when a pair enters alert; its closing spacecraft is commanded to safe mode once.
+    KeepOutConfig ko_cfg;
+    ko_cfg.keep_out_m = s.ground.keep_out_m;
+    ko_cfg.horizon_orbits = s.ground.keep_out_horizon_orbits;
+    const KeepOutReport ko = monitor_keep_out(snap, health, reference_n_radps, ko_cfg);
+    std::set<std::pair<std::uint32_t, std::uint32_t>> in_alert;
+    for (const auto& a : ko.alerts) {
+      in_alert.insert({a.sc_a, a.sc_b});
+      if (!keep_out_pairs.contains({a.sc_a, a.sc_b})) {
+        spdlog::warn("k={} keep-out: {}", k, a.detail);
+        archive.insert(ArchiveEvent{k, snap.t_s, "ground", "keep_out", a.detail});
+      }
+      const auto* tm = snap.find(a.closing_id);
+      const bool safe_now = tm && tm->hk && tm->hk->mode == SpacecraftMode::safe;
+      if (!safe_now && keep_out_safed.insert(a.closing_id).second)
+        issue_command(a.closing_id, SpacecraftMode::safe,
+                      fmt::format("mode {} safe (keep-out {}-{})", a.closing_id, a.sc_a, a.sc_b));
+    }
+    keep_out_pairs = std::move(in_alert);
+
+    const auto ack_wait = std::chrono::milliseconds(2000);
+    if (wrote_chief && !chief_writer.wait_for_acknowledgments(ack_wait))
       spdlog::warn("k={} chief assignment not acknowledged by every reader within 2 s", k);
+    if (wrote_guidance && !guidance_writer.wait_for_acknowledgments(ack_wait))
+      spdlog::warn("k={} formation guidance not acknowledged by every reader within 2 s", k);
+    for (const auto id : wrote_command)
+      if (!command_writers.at(id)->wait_for_acknowledgments(ack_wait))
+        spdlog::warn("k={} command to sc {} not acknowledged within 2 s", k, id);
   };
   // Highest step received per (table, spacecraft): the run's tail must be in before the ground leaves.
   std::map<std::uint32_t, std::uint64_t> last_hk, last_nav, last_truth;
@@ -341,8 +561,12 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
     for (auto& sample : inbox.take(wait)) {
       std::visit(
           [&](const auto& x) {
-            archive.insert(x);
             using T = std::decay_t<decltype(x)>;
+            if constexpr (std::is_same_v<T, ffsim::CommandAck>) {
+              archive.insert_command_ack(x);
+            } else {
+              archive.insert(x);
+            }
             if constexpr (std::is_same_v<T, ffsim::StepStatus>) {
               summary.last_step = std::max(summary.last_step, x.step());
               archive_step_events(x);
@@ -431,6 +655,16 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
         std::erase_if(nav_seen, [&](const auto& p) { return p.first < next_decision - period; });
       }
     }
+    if (period == 0) {  // no decision steps: nothing can be carried out
+      std::deque<PendingCommand> refused;
+      {
+        std::lock_guard lock(requests_mutex);
+        refused.swap(requests);
+      }
+      for (const auto& pc : refused)
+        reply(pc, ffsim::REPLY_REJECTED, 0,
+              "this ground makes no decisions (ground.decision_period_steps is 0)");
+    }
     if (summary.last_step >= last_commit_step + s.recorder.commit_period_steps) {
       publish_watermarks(archive.commit());
       last_commit_step = summary.last_step;
@@ -444,6 +678,13 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   }
   if (summary.final_step_seen && !tail_complete())
     spdlog::warn("archive tail incomplete at the end of the run");
+  {
+    std::lock_guard lock(requests_mutex);
+    for (const auto& pc : requests)
+      reply(pc, ffsim::REPLY_ERROR, 0, "the run ended before the next decision step");
+    requests.clear();
+  }
+  (void)reply_writer.wait_for_acknowledgments(std::chrono::milliseconds(500));
   drain(std::chrono::milliseconds(0));
   publish_watermarks(archive.commit());
   archive.set_run_info("wall_end", utc_now());

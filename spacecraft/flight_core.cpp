@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <Eigen/Geometry>
 
@@ -139,7 +140,10 @@ std::optional<astro::Vec3> FlightCore::control(const StepInputs& in, const PeerR
     if (auto mrs = control::mean_relative_state(chief->t_s, chief->abs, deputy, earth_)) {
       const control::PcoSlot slot{in.guidance.rho_m, in.guidance.alpha0_rad, in.guidance.alpha_dot_radps,
                                   in.guidance.ref_t_s};
-      (void)keeper_.replan(mrs->chief, mrs->d, slot);  // a failed plan keeps the previous one
+      // A failed plan keeps the previous one.
+      if (keeper_.replan(mrs->chief, mrs->d, slot) && mode_ == Mode::reconfiguring &&
+          reconfigure_until_s_ < 0.0)
+        reconfigure_until_s_ = keeper_.next_replan_s();
     }
   }
   return keeper_.burn_at(in.t_s, ledger_.mass_kg());
@@ -212,7 +216,26 @@ void FlightCore::change_chief(const StepInputs& in) {
 Result<StepOutputs> FlightCore::step(const StepInputs& in) {
   StepOutputs out;
   const bool is_chief = in.chief_id == cfg_.sc_id;
+  if (in.commanded_mode) mode_ = *in.commanded_mode;
   if (in.safe_mode_commanded) mode_ = Mode::safe;
+  // A new slot (a guidance version above the first one seen): reconfiguring, on a fresh arc toward it,
+  // until that arc has ended; then formation keeping again. Safe and standby stay as they are.
+  if (in.guidance.version != guidance_version_) {
+    if (guidance_version_ != 0 && mode_ == Mode::formation_keeping) {
+      mode_ = Mode::reconfiguring;
+      keeper_.replan_now();
+      reconfigure_until_s_ = -1.0;  // the GVE law sets it when it plans the new arc
+      if (cfg_.control.law != scenario::ControlLaw::gve && absolute_.initialized()) {
+        const double r = absolute_.state().pos_eci_m.norm();  // one orbit for the LQR to settle
+        reconfigure_until_s_ = in.t_s + 2.0 * std::numbers::pi * std::sqrt(r * r * r / earth_.mu_m3ps2);
+      }
+    }
+    guidance_version_ = in.guidance.version;
+  }
+  const bool chief_now = in.chief_id == cfg_.sc_id;  // the reference keeps no slot: nothing to reconfigure
+  if (mode_ == Mode::reconfiguring &&
+      (chief_now || (reconfigure_until_s_ >= 0.0 && in.t_s >= reconfigure_until_s_)))
+    mode_ = Mode::formation_keeping;
 
   // Absolute navigation on the own GNSS fix.
   if (!absolute_.initialized()) {
@@ -262,7 +285,8 @@ Result<StepOutputs> FlightCore::step(const StepInputs& in) {
   last_chief_id_ = in.chief_id;
 
   // Formation keeping (deputies): toward the guidance slot, from the chief's estimate + our relative one.
-  if (!is_chief && mode_ == Mode::formation_keeping && chief != nullptr && rel_at_chief_t) {
+  const bool thrusting = mode_ == Mode::formation_keeping || mode_ == Mode::reconfiguring;
+  if (!is_chief && thrusting && chief != nullptr && rel_at_chief_t) {
     if (auto dv = control(in, chief, *rel_at_chief_t)) {
       const double fuel_before = cfg_.fuel_kg - ledger_.propellant_used_kg();
       const double needed = control::propellant_for_dv_kg(ledger_.mass_kg(), dv->norm(), cfg_.isp_s);

@@ -64,7 +64,8 @@ struct StepInputs {
   std::uint32_t chief_id = 0;
   std::uint32_t chief_epoch = 0;
   Guidance guidance;
-  bool safe_mode_commanded = false;
+  std::optional<Mode> commanded_mode;  // a ground Command effective at this step (safe, keep, standby)
+  bool safe_mode_commanded = false;    // dropped by the world: safe, whatever was commanded
 };
 
 struct Health {
@@ -100,6 +101,7 @@ class FlightCore {
   Result<StepOutputs> step(const StepInputs& in);
   std::uint32_t sc_id() const { return cfg_.sc_id; }
   std::uint32_t relative_cold_starts() const { return cold_starts_; }
+  Mode mode() const { return mode_; }
 
  private:
   nav::RelativeNavConfig relative_config() const;
@@ -118,7 +120,9 @@ class FlightCore {
   Mode mode_ = Mode::formation_keeping;
   std::optional<nav::GnssFix> last_own_fix_;  // own fix of step k−1, differenced with the chief's
   std::uint32_t maneuvers_ = 0;
-  std::uint32_t last_chief_id_ = 0;  // the chief of the previous step (0 before the first)
+  std::uint32_t last_chief_id_ = 0;     // the chief of the previous step (0 before the first)
+  std::uint32_t guidance_version_ = 0;  // the slot's FormationGuidance version last seen
+  double reconfigure_until_s_ = -1.0;   // reconfiguring: until the arc planned for the new slot ends
   struct AbsoluteAt {
     double t_s = 0.0;
     astro::StateEci state;

@@ -6,6 +6,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include <fmt/core.h>
@@ -131,6 +132,35 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
         std::lock_guard lock(decisions_mutex);
         guidance[g.version()] = g;
       });
+  // Ground commands (DESIGN §3): held by cmd_id until answered and effective; every one gets CommandAcks.
+  std::mutex commands_mutex;
+  std::map<std::uint32_t, ffsim::Command> commands;  // received, not yet completed or rejected
+  bus::Reader<ffsim::Command> command_reader(
+      participant, bus::topic::command,
+      [&](const ffsim::Command& c, const bus::SampleOrigin& origin) {
+        if (!bus::spoken_by(origin, "ground", 0) || c.sc_id() != self) return void(++foreign);
+        std::lock_guard lock(commands_mutex);
+        commands.try_emplace(c.cmd_id(), c);
+      },
+      bus::EndpointOptions::for_spacecraft(self));
+  bus::Writer<ffsim::CommandAck> ack_writer(participant, bus::topic::ack,
+                                            bus::EndpointOptions::for_spacecraft(self));
+  std::set<std::uint32_t> accepted;  // cmd_ids answered ACK_ACCEPTED
+  const auto send_ack = [&](const ffsim::Command& c, std::uint64_t step, std::uint8_t status,
+                            const std::string& reason) {
+    ffsim::CommandAck a;
+    a.sc_id(self);
+    a.cmd_id(c.cmd_id());
+    a.step(step);
+    a.status(status);
+    a.reason(reason.substr(0, 128));
+    ack_writer.write(a);
+    spdlog::info("k={} command {} ({}) {}: {}", step, c.cmd_id(), c.text(),
+                 status == ffsim::ACK_REJECTED   ? "rejected"
+                 : status == ffsim::ACK_ACCEPTED ? "accepted"
+                                                 : "completed",
+                 reason);
+  };
   bus::Writer<ffsim::NavState> nav_writer(participant, bus::topic::nav,
                                           bus::EndpointOptions::for_spacecraft(self));
   bus::Writer<ffsim::Housekeeping> hk_writer(participant, bus::topic::housekeeping);
@@ -149,6 +179,8 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
       {"writer ffsim/formation/nav", [&] { return nav_writer.matched(); }, peers + ground},
       {"writer ffsim/tm/housekeeping", [&] { return hk_writer.matched(); }, ground},
       {"reader ffsim/ground/chief", [&] { return chief_reader.matched(); }, ground},
+      {"reader ffsim/ground/command", [&] { return command_reader.matched(); }, ground},
+      {"writer ffsim/tm/ack", [&] { return ack_writer.matched(); }, ground},
   };
   ffsim::Ready ready;
   ready.kind(ffsim::KIND_SPACECRAFT);
@@ -229,11 +261,53 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
       in.guidance.rho_m = cfg.slot.rho_m;
       in.guidance.alpha0_rad = cfg.slot.alpha0_rad;
     }
+    // Commands: answer the new ones, apply those effective now (the last one's mode wins), in cmd_id order.
+    std::vector<ffsim::Command> effective;
+    {
+      std::vector<std::pair<ffsim::Command, std::string>> rejected;
+      std::vector<ffsim::Command> fresh;
+      {
+        std::lock_guard lock(commands_mutex);
+        for (auto it = commands.begin(); it != commands.end();) {
+          const auto& c = it->second;
+          const bool known = c.kind() == ffsim::CMD_MODE_SAFE || c.kind() == ffsim::CMD_MODE_KEEP ||
+                             c.kind() == ffsim::CMD_MODE_STANDBY;
+          if (!known) {
+            rejected.emplace_back(c, fmt::format("unknown command kind {}", c.kind()));
+            it = commands.erase(it);
+            continue;
+          }
+          if (!accepted.contains(c.cmd_id())) fresh.push_back(c);
+          if (c.effective_step() <= k) {
+            effective.push_back(c);
+            it = commands.erase(it);
+          } else {
+            ++it;
+          }
+        }
+      }
+      for (const auto& [c, why] : rejected) send_ack(c, k, ffsim::ACK_REJECTED, why);
+      for (const auto& c : fresh) {
+        accepted.insert(c.cmd_id());
+        send_ack(c, k, ffsim::ACK_ACCEPTED, fmt::format("effective at step {}", c.effective_step()));
+      }
+    }
+    for (const auto& c : effective) {
+      in.commanded_mode = c.kind() == ffsim::CMD_MODE_SAFE   ? Mode::safe
+                          : c.kind() == ffsim::CMD_MODE_KEEP ? Mode::formation_keeping
+                                                             : Mode::standby;
+    }
     in.safe_mode_commanded = dropped.load();
     auto out = core.step(in);
     if (!out) {
       spdlog::error("flight software failed k={}: {}", k, out.error().message);
       return end.code = 1;
+    }
+    static constexpr const char* kModeNames[] = {"standby", "keep", "reconfiguring", "safe"};
+    for (const auto& c : effective) {
+      std::string how = fmt::format("mode {} from step {}", kModeNames[static_cast<int>(core.mode())], k);
+      if (c.effective_step() < k) how += fmt::format(" (late: effective step was {})", c.effective_step());
+      send_ack(c, k, ffsim::ACK_COMPLETED, how);
     }
     const double t = frame.t();
     ffsim::NavState ns;
@@ -315,7 +389,8 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
   const bool acked = actuation_writer.wait_for_acknowledgments(ack_timeout) &&
                      nav_writer.wait_for_acknowledgments(ack_timeout) &&
                      hk_writer.wait_for_acknowledgments(ack_timeout) &&
-                     maneuver_writer.wait_for_acknowledgments(ack_timeout);
+                     maneuver_writer.wait_for_acknowledgments(ack_timeout) &&
+                     ack_writer.wait_for_acknowledgments(ack_timeout);
   if (!acked) spdlog::warn("telemetry not acknowledged by every reader before exit");
   if (foreign > 0) spdlog::warn("foreign samples rejected count={}", foreign.load());
   return end.code = stop ? 1 : 0;

@@ -4,9 +4,10 @@ ffsim_add_library(ffsim_cli_common SOURCES cli.cpp DEPS ffsim_bus CLI11::CLI11 s
 ffsim_add_library(ffsim_cli
   SOURCES commands.cpp topic_cmd.cpp run_cmd.cpp run_summary.cpp analyze_cmd.cpp
   DEPS ffsim_cli_common ffsim_scenario ffsim_archive nlohmann_json::nlohmann_json)
-# ffsim console (offline: archive query, export csv/oem, plot) and the run discovery it shares with the live console.
-target_sources(ffsim_cli PRIVATE console_cmd.cpp run_discovery.cpp)
-target_link_libraries(ffsim_cli PUBLIC ffsim_console_archive)
+# ffsim console: offline (archive query, export csv/oem, plot), live (status, watch, requests to the ground, events),
+# and the run discovery both use.
+target_sources(ffsim_cli PRIVATE console_cmd.cpp console_live.cpp run_discovery.cpp)
+target_link_libraries(ffsim_cli PUBLIC ffsim_console_archive ffsim_ground_policy)
 target_sources(ffsim_cli PRIVATE astro_cmd.cpp astro_case_yaml.cpp validate_cmd.cpp)  # astro compare, validate
 target_link_libraries(ffsim_cli PUBLIC ffsim_astro yaml-cpp)
 # The validation cases register themselves: link their objects into the executable itself (an archive would drop them).

@@ -1,7 +1,7 @@
 // `ffsim console`: the operator console (DESIGN §6). Here its offline commands on a run's archive, through
 // ground/console (ConsoleArchive): `archive query`, `export csv`, `export oem` and `plot`. The live commands
-// (status, watch, chief assign, formation set, mode, events) need the DDS ground and come with the ground
-// issue; they find their run the same way, through run_discovery.hpp.
+// (status, watch, chief assign, formation set, mode, events) are in console_live.cpp; both find their run
+// through run_discovery.hpp.
 //
 // The archive: `--file PATH`; `--run ID_OR_DIR` (runs/<id>/run.json's "archive", runs under --runs-dir);
 // neither: the newest run under --runs-dir. Bad input (a missing archive, no runs, an unknown dataset, bad
@@ -24,6 +24,7 @@
 #include "ground/console/query_format.hpp"
 #include "services/bus/error.hpp"
 #include "services/launcher/cli.hpp"
+#include "services/launcher/console_live.hpp"
 #include "services/launcher/run_discovery.hpp"
 
 namespace ffsim::cli {
@@ -235,12 +236,15 @@ int run_plot(const PlotCmd& o) {
 
 void add_console_command(CLI::App& app) {
   auto* console =
-      app.add_subcommand("console", "the operator console: a run's archive (query, export, plot)");
+      app.add_subcommand("console",
+                         "the operator console: a live run (status, watch, chief, mode, formation) "
+                         "and a run's archive (events, query, export, plot)");
   console->require_subcommand(1);
   console->footer(
       "The archive: --file PATH, or --run ID|DIR (runs/<id>/run.json), or by default the newest run under "
-      "--runs-dir.\nThe live commands (status, watch, chief assign, formation set, mode, events) come "
-      "with the ground.");
+      "--runs-dir.\nThe live commands find the run's domain the same way (or --domain N) and need it "
+      "running.");
+  add_console_live_commands(console);
 
   // ---- archive query
   auto* archive = console->add_subcommand("archive", "read a run's archive");

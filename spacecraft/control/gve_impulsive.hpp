@@ -16,6 +16,7 @@
 // Validity: near-circular chief (e0 ≲ 0.01), |δ| ≪ 1, J2 only in the model; the pair loses accuracy when the
 //   impulses are more than 10–15 orbits apart (L6064); not for equatorial chiefs (δΩ ∝ 1/sin i0).
 #include <array>
+#include <limits>
 #include <optional>
 
 #include "astro/constants.hpp"
@@ -111,6 +112,8 @@ class TwoImpulseKeeper {
   explicit TwoImpulseKeeper(const KeeperConfig& cfg) : cfg_(cfg) {}
   // True when a new arc should be planned at step time t_s (first call: always).
   bool replan_due(double t_s) const;
+  // The next replan_due is true whatever the time (a new slot: FormationGuidance of a higher version).
+  void replan_now() { next_replan_s_ = -std::numeric_limits<double>::infinity(); }
   // Plans the arc starting now (chief.t_s, a step time) toward the slot at the end of one chief orbit.
   Result<TwoImpulsePlan> replan(const ChiefMean& chief, const DifferentialElements& current,
                                 const PcoSlot& slot);

@@ -9,3 +9,7 @@ add_dependencies(console_offline_test ffsim ffsim-world ffsim-ground ffsim-space
 # Rogue participants spoofing sc_ids with NaN and 1 km-off values during a run: rejected, estimates unmoved.
 ffsim_add_dds_test(spoof_test SOURCES spoof_test.cpp DEPS ffsim_archive ffsim_bus TIMEOUT 300)
 add_dependencies(spoof_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)
+# `ffsim console` live commands (status, watch, chief assign, mode, formation set, events) against a paced demo run.
+ffsim_add_dds_test(console_live_test SOURCES console_live_test.cpp
+  DEPS ffsim_archive ffsim_ground_policy nlohmann_json::nlohmann_json TIMEOUT 600)
+add_dependencies(console_live_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)

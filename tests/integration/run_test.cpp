@@ -225,7 +225,7 @@ TEST(Run, ScriptedEventsTakeEffectAndAreArchived) {
                                          "  - {step: 25, kind: ranging_bias_step, sc_id: 3, value: 1.5}\n"
                                          "  - {step: 10, kind: thruster_scale, sc_id: 2, value: 0.5}\n"
                                          "  - {step: 10, kind: thruster_stuck, sc_id: 4, value: 0}\n"
-                                         "  - {step: 70, kind: ground_command, text: 'mode 2 safe'}\n");
+                                         "  - {step: 50, kind: ground_command, text: 'mode 2 safe'}\n");
   const auto archive = tmp.dir / "e.db";
   const auto r = run_ffsim("run " + scenario.string() + " --set duration_s=100 --runs-dir " +
                                (tmp.dir / "runs").string() + " --archive " + archive.string(),
@@ -240,6 +240,18 @@ TEST(Run, ScriptedEventsTakeEffectAndAreArchived) {
   EXPECT_EQ(
       count(a, "SELECT COUNT(*) FROM event WHERE kind = 'ground_command' AND detail LIKE '%mode 2 safe%'"),
       1);
+  // The ground carries the scripted command out at its first decision step at or after step 50 (60),
+  // effective at 61: sc 2 answers it (accepted, then completed) and is in safe mode from 61 on, not before.
+  EXPECT_EQ(count(a,
+                  "SELECT COUNT(*) FROM event WHERE kind = 'operator_command' AND step = 60 AND "
+                  "source = 'ground' AND detail LIKE 'scenario ''mode 2 safe'' → ok%'"),
+            1);
+  EXPECT_EQ(count(a,
+                  "SELECT COUNT(*) FROM command WHERE sc_id = 2 AND effective_step = 61 AND issued_step = 60 "
+                  "AND status = 2 AND status_step = 61"),
+            1);
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM housekeeping WHERE sc_id = 2 AND mode = 3"), 100 - 61);
+  EXPECT_EQ(count(a, "SELECT MIN(step) FROM housekeeping WHERE sc_id = 2 AND mode = 3"), 61);
   // GNSS of sc 2 off for steps 20..39 exactly (NavState k carries the own raw fix of t_k).
   EXPECT_EQ(count(a, "SELECT COUNT(*) FROM nav_state WHERE sc_id = 2 AND raw_gnss_valid = 0"), 20);
   EXPECT_EQ(count(a, "SELECT MIN(step) FROM nav_state WHERE sc_id = 2 AND raw_gnss_valid = 0"), 20);
@@ -425,4 +437,33 @@ TEST(Run, BadScenarioInputIsRefusedBeforeAnythingStarts) {
       run_ffsim("run " + demo() + " --set nav.filter=nope --runs-dir " + (tmp.dir / "r").string(), tmp.dir);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("nav.filter"), std::string::npos) << r.output;
+}
+
+// Keep-out monitoring (issue 6 item 1): sc 4 flies a 100 m PCO at α(0) = 90° inside the 500 m one, so it
+// starts 111.8 m from the chief (ρ√1.25) and comes to 100 m a quarter orbit later (CW: |r|² = ρ²(cos² +
+// 1.25 sin²) of the phase). With ground.keep_out_m = 105 the start is legal and the first decision step
+// with relative estimates (k = 60; at k = 0 none is initialised) predicts the approach: event keep_out for
+// the pair (1, 4), and sc 4, the one whose motion closes the gap (the chief sits at the origin), is commanded
+// to safe mode once, effective at 61, and flies in safe mode from there with no burn.
+TEST(Run, KeepOutApproachSafesTheClosingSpacecraft) {
+  Tmp tmp;
+  const auto archive = tmp.dir / "k.db";
+  const auto r =
+      run_ffsim("run " + demo() +
+                    " --set duration_s=200 --set spacecraft[3].slot.rho_m=100"
+                    " --set spacecraft[3].slot.alpha0_deg=90 --set ground.keep_out_m=105 --runs-dir " +
+                    (tmp.dir / "runs").string() + " --archive " + archive.string(),
+                tmp.dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  Archive a(archive.string(), {Archive::Mode::read_only});
+  const auto ev = a.query("SELECT step, detail FROM event WHERE kind = 'keep_out'", 0);
+  ASSERT_EQ(ev.rows.size(), 1u) << "one event while the pair stays in alert";
+  EXPECT_EQ(ev.rows[0][0], "60");
+  EXPECT_NE(ev.rows[0][1].find("1"), std::string::npos) << ev.rows[0][1];
+  const auto cmd = a.query("SELECT sc_id, kind, effective_step, status FROM command", 0);
+  ASSERT_EQ(cmd.rows.size(), 1u) << "sc 4 commanded once";
+  EXPECT_EQ(cmd.rows[0], (std::vector<std::string>{"4", "1", "61", "2"}));  // CMD_MODE_SAFE, ACK_COMPLETED
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM housekeeping WHERE sc_id = 4 AND mode = 3"), 200 - 61);
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM housekeeping WHERE sc_id <> 4 AND mode = 3"), 0);
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM maneuver WHERE sc_id = 4 AND step >= 61"), 0);
 }
