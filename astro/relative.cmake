@@ -15,4 +15,5 @@ list(APPEND FFSIM_ASTRO_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/formation/lvlh_formations.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/formation/element_formations.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/formation/element_mapping.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/formation/reference_orbit.cpp
 )

@@ -27,6 +27,7 @@
 #include "ground/segment/operator_command.hpp"
 #include "services/bus/endpoint.hpp"
 #include "services/bus/ready.hpp"
+#include "services/bus/recorder.hpp"
 
 namespace ffsim::ground {
 namespace {
@@ -71,6 +72,28 @@ struct PendingCommand {
   std::string source;  // the event's source: "console-<id>", or "ground" for a scripted one
 };
 
+// The step of the first StepStatus heard (a resumed ground joins the formation there).
+class FirstStatus {
+ public:
+  void set(std::uint64_t step) {
+    std::lock_guard lock(mutex_);
+    if (step_) return;
+    step_ = step;
+    cv_.notify_all();
+  }
+  bool wait(std::chrono::milliseconds timeout, std::uint64_t& step) {
+    std::unique_lock lock(mutex_);
+    if (!cv_.wait_for(lock, timeout, [&] { return step_.has_value(); })) return false;
+    step = *step_;
+    return true;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::optional<std::uint64_t> step_;
+};
+
 std::uint8_t command_kind(SpacecraftMode mode) {
   switch (mode) {
     case SpacecraftMode::safe:
@@ -91,7 +114,26 @@ std::string utc_now() {
   return buf;
 }
 
-ffsim::FormationGuidance initial_guidance(const scenario::Scenario& s, const scenario::SpacecraftConfig& sc) {
+// The fuel-balancing method of the scenario (fuel_policy.hpp): auto → formation rotation for PCO and GCO.
+FuelMethod fuel_method(const scenario::Scenario& s) {
+  static_assert(static_cast<int>(FuelBalancing::automatic) ==
+                static_cast<int>(scenario::FuelBalancing::automatic));
+  static_assert(static_cast<int>(FormationGeometry::explicit_elements) ==
+                static_cast<int>(scenario::Geometry::explicit_elements));
+  const auto mode = static_cast<FuelBalancing>(s.ground.fuel_balancing);       // same enumerators
+  const auto geometry = static_cast<FormationGeometry>(s.formation.geometry);  // same enumerators
+  return fuel_balancing_method(mode, geometry);
+}
+
+// The common phase rate of a rotating formation: the scenario's, or the book's α̇ (10.52).
+Result<double> rotation_rate_radps(const scenario::Scenario& s) {
+  if (s.ground.alpha_dot_radps) return *s.ground.alpha_dot_radps;
+  return formation_phase_rates({s.chief.mean.a_m, s.chief.mean.e, s.chief.mean.i_rad}, s.earth())
+      .map([](const PhaseRates& r) { return r.alpha_dot_radps; });
+}
+
+ffsim::FormationGuidance initial_guidance(const scenario::Scenario& s, const scenario::SpacecraftConfig& sc,
+                                          double alpha_dot_radps) {
   ffsim::FormationGuidance g;
   g.sc_id(sc.sc_id);
   g.formation_id(1);
@@ -115,7 +157,7 @@ ffsim::FormationGuidance initial_guidance(const scenario::Scenario& s, const sce
   g.rho_cross_m(sc.slot.at_reference ? 0.0 : sc.slot.rho_m);
   g.along_track_m(sc.slot.along_track_m);
   g.alpha0_rad(sc.slot.alpha0_rad);
-  g.alpha_dot_radps(0.0);
+  g.alpha_dot_radps(sc.slot.at_reference ? 0.0 : alpha_dot_radps);
   g.virtual_chief(false);
   g.ref_t(0.0);
   const auto& m = s.chief.mean;
@@ -132,6 +174,19 @@ ffsim::FormationGuidance initial_guidance(const scenario::Scenario& s, const sce
 GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions& o,
                             const std::atomic<bool>& stop) {
   Archive archive(o.archive_path);
+  // A resumed ground (DESIGN §6: `ffsim run` restarts a crashed one with --resume) continues the archive it
+  // finds, as the next session; a first one writes run_info.
+  std::uint32_t session = 1;
+  if (o.resume) {
+    const auto prior = archive.run_info();
+    const auto it = prior.find("ground_session");
+    if (it == prior.end())
+      throw RuntimeError(fmt::format("--resume: {} holds no run to resume (no run_info)", o.archive_path));
+    session = static_cast<std::uint32_t>(std::stoul(it->second)) + 1;
+    archive.set_run_info("ground_session", std::to_string(session));
+    archive.commit();
+    spdlog::warn("ground resumed: session {} on {}", session, o.archive_path);
+  }
   RunInfo info;
   info.scenario = o.scenario_text;
   for (const auto& line : s.overrides) info.overrides += line + "\n";
@@ -141,7 +196,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   info.domain = o.domain_id;
   info.ground_session = 1;
   info.wall_start = utc_now();
-  archive.write_run_info(info);
+  if (!o.resume) archive.write_run_info(info);
 
   bus::ParticipantOptions po;
   po.domain_id = o.domain_id;
@@ -199,6 +254,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
       },
       archive_qos);
   std::mutex status_mutex;
+  FirstStatus first_status;
   std::vector<std::uint32_t> live;
   for (const auto& sc : s.spacecraft) live.push_back(sc.sc_id);
   bus::Reader<ffsim::StepStatus> status_reader(
@@ -209,6 +265,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
           std::lock_guard lock(status_mutex);
           live = st.live_ids();
         }
+        first_status.set(st.step());
         seen_cv.notify_all();
         inbox.push(st, true);
       },
@@ -223,6 +280,41 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
     seen_cv.notify_all();
   });
 
+  // Playback (DESIGN §6): what the spacecraft and the world kept past our watermark, replayed to a resumed
+  // ground; archived like the live samples (INSERT OR IGNORE: a sample both live and replayed is one row).
+  bus::Reader<ffsim::Housekeeping> playback_hk(
+      participant, bus::topic::playback_housekeeping,
+      [&](const ffsim::Housekeeping& hk, const bus::SampleOrigin& origin) {
+        if (!bus::spoken_by(origin, "sc", hk.sc_id())) return void(++foreign);
+        inbox.push(hk, false);
+      },
+      archive_qos);
+  bus::Reader<ffsim::NavState> playback_nav(
+      participant, bus::topic::playback_nav,
+      [&](const ffsim::NavState& nav, const bus::SampleOrigin& origin) {
+        if (!bus::spoken_by(origin, "sc", nav.sc_id())) return void(++foreign);
+        inbox.push(nav, false);
+      },
+      archive_qos);
+  bus::Reader<ffsim::ManeuverReport> playback_maneuver(
+      participant, bus::topic::playback_maneuver,
+      [&](const ffsim::ManeuverReport& m, const bus::SampleOrigin& origin) {
+        if (!bus::spoken_by(origin, "sc", m.sc_id())) return void(++foreign);
+        inbox.push(m, false);
+      },
+      archive_qos);
+  bus::Reader<ffsim::TruthFrame> playback_truth(
+      participant, bus::topic::playback_truth,
+      [&](const ffsim::TruthFrame& t, const bus::SampleOrigin& origin) {
+        if (bus::spoken_by(origin, "world", 0)) inbox.push(t, false);
+      },
+      archive_qos);
+  bus::Reader<ffsim::StepStatus> playback_status(
+      participant, bus::topic::playback_step_status,
+      [&](const ffsim::StepStatus& st, const bus::SampleOrigin& origin) {
+        if (bus::spoken_by(origin, "world", 0)) inbox.push(st, false);
+      },
+      archive_qos);
   bus::Reader<ffsim::CommandAck> ack_reader(
       participant, bus::topic::ack,
       [&](const ffsim::CommandAck& a, const bus::SampleOrigin& origin) {
@@ -253,7 +345,9 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   bus::Writer<ffsim::ArchiveWatermark> watermark_writer(participant, bus::topic::watermark);
   bus::Writer<ffsim::Ready> ready_writer(participant, bus::topic::ready);
 
-  // Step 0 decisions: the scenario's chief (epoch 1) and every slot (version 1), archived.
+  // Step 0 decisions: the scenario's chief (epoch 1) and every slot (version 1), archived. A resumed ground
+  // takes the ones in force from the archive and publishes them again (transient-local state: the same
+  // samples, so nothing changes for the members that hold them).
   std::map<std::uint32_t, ffsim::FormationGuidance> guidance_in_force;  // by sc_id
   ffsim::ChiefAssignment chief;
   chief.formation_id(1);
@@ -262,18 +356,39 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   chief.reason("initial");
   chief.decided_step(0);
   chief.effective_step(0);
+  if (o.resume) chief = archive.last_chief_assignment(1).value_or(chief);
   chief_writer.write(chief);
   archive.insert(chief);
+  // Fuel balancing by formation rotation (issue 6 item 3, book 8.8 and 10.5): every slot's phase advances at
+  // the common rate from step 0, so every deputy spends equal time in the costly and the cheap phases.
+  double alpha_dot_radps = 0.0;
+  if (fuel_method(s) == FuelMethod::formation_rotation) {
+    const auto rate = rotation_rate_radps(s);
+    if (!rate) throw RuntimeError("formation rotation: " + rate.error().message);
+    alpha_dot_radps = *rate;
+    spdlog::info("formation rotation: α̇ = {:.6g}°/day", alpha_dot_radps * 86400.0 * 180.0 / std::numbers::pi);
+  }
   for (const auto& sc : s.spacecraft) {
-    const auto g = initial_guidance(s, sc);
+    auto g = initial_guidance(s, sc, alpha_dot_radps);
+    if (o.resume) g = archive.last_guidance(sc.sc_id).value_or(g);
     guidance_writer.write(g);
     archive.insert(g);
     guidance_in_force[sc.sc_id] = g;
   }
   archive.commit();
 
-  const int n = static_cast<int>(s.spacecraft.size());
   const auto ready_timeout = std::chrono::milliseconds(static_cast<int>(s.lockstep.ready_timeout_s * 1000));
+  // A resumed ground joins a formation in flight: the live set of the world's StepStatus is what must match.
+  std::uint64_t resume_step = 0;  // the step of the first StepStatus a resumed ground saw
+  int n = static_cast<int>(s.spacecraft.size());
+  if (o.resume) {
+    if (status_reader.wait_for_matched(1, ready_timeout) < 1 ||
+        !first_status.wait(ready_timeout, resume_step))
+      throw bus::Timeout("--resume: no StepStatus from the world (is the run still going?)");
+    std::lock_guard lock(status_mutex);
+    n = static_cast<int>(live.size());
+    spdlog::info("resuming at step {} with {} live spacecraft", resume_step, n);
+  }
   std::vector<bus::MatchRequirement> req;
   req.push_back({"reader ffsim/tm/housekeeping", [&] { return hk_reader.matched(); }, n});
   req.push_back({"reader ffsim/formation/nav", [&] { return nav_reader.matched(); }, n});
@@ -281,6 +396,9 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   req.push_back({"reader ffsim/sim/step_status", [&] { return status_reader.matched(); }, 1});
   req.push_back({"writer ffsim/sim/ground_step", [&] { return ground_step_writer.matched(); }, 1});
   req.push_back({"writer ffsim/ground/chief", [&] { return chief_writer.matched(); }, n + 1});
+  req.push_back({"reader ffsim/tm/playback/housekeeping", [&] { return playback_hk.matched(); }, n});
+  req.push_back({"reader ffsim/tm/playback/nav", [&] { return playback_nav.matched(); }, n});
+  req.push_back({"reader ffsim/tm/playback/truth", [&] { return playback_truth.matched(); }, 1});
   req.push_back({"reader ffsim/tm/ack", [&] { return ack_reader.matched(); }, n});
   req.push_back({"writer ffsim/ground/command (one per spacecraft)",
                  [&] {
@@ -293,14 +411,22 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   ready.kind(ffsim::KIND_GROUND);
   ready.id(0);
   ready.pid(static_cast<std::uint32_t>(::getpid()));
-  ready.ground_session(1);
+  ready.ground_session(session);
   bus::announce_ready(ready_writer, ready, req, ready_timeout);
 
   GroundRunSummary summary;
+  if (o.resume) {
+    summary.last_step = resume_step;
+    archive.insert(ArchiveEvent{resume_step, static_cast<double>(resume_step) * s.dt_s, "ground",
+                                "ground_resumed", fmt::format("session={}", session)});
+  }
   const auto member_timeout =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s.lockstep.member_timeout_s));
   const std::uint64_t period = s.ground.decision_period_steps;
+  // A resumed ground decides from the first decision step whose telemetry it is sure to get whole (its
+  // readers matched at Ready; the world takes it back into the barrier a decision period after that Ready).
   std::uint64_t next_decision = 0;
+  if (o.resume && period > 0) next_decision = (resume_step / period + 2) * period;
   if (period > 0) decision_due = next_decision;
   std::uint64_t last_commit_step = 0;
   const auto publish_watermarks = [&](const std::vector<Watermark>& moved) {
@@ -308,10 +434,20 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
       ffsim::ArchiveWatermark m;
       m.sc_id(w.source);
       m.committed_step(w.committed_step);
-      m.ground_session(1);
+      m.ground_session(session);
       watermark_writer.write(m);
     }
   };
+  // A resumed ground announces its session with every source's watermark, as restored from the archive
+  // (kNothingCommitted for a source with none): each source replays what it kept (DESIGN §6).
+  if (o.resume) {
+    std::vector<Watermark> restored;
+    for (const auto& sc : s.spacecraft)
+      restored.push_back({sc.sc_id, archive.committed_step(sc.sc_id).value_or(bus::kNothingCommitted)});
+    restored.push_back({ffsim::WORLD_SOURCE_ID,
+                        archive.committed_step(ffsim::WORLD_SOURCE_ID).value_or(bus::kNothingCommitted)});
+    publish_watermarks(restored);
+  }
   // The event table (DESIGN §6): the scenario's scripted events of step k and every member drop, archived
   // when the world's StepStatus of step k arrives (INSERT OR IGNORE keeps replays idempotent).
   std::set<std::pair<std::uint32_t, std::uint32_t>> drops_archived;  // (kind, id)
@@ -431,14 +567,9 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
       std::optional<double> alpha_dot;
       if (f.rotation && !*f.rotation) alpha_dot = 0.0;
       if (f.rotation && *f.rotation) {
-        if (s.ground.alpha_dot_radps) {
-          alpha_dot = *s.ground.alpha_dot_radps;
-        } else {
-          const auto rates =
-              formation_phase_rates({s.chief.mean.a_m, s.chief.mean.e, s.chief.mean.i_rad}, s.earth());
-          if (!rates) return {ffsim::REPLY_REJECTED, "formation set --rotation: " + rates.error().message};
-          alpha_dot = rates->alpha_dot_radps;  // the book's (10.52)
-        }
+        const auto rate = rotation_rate_radps(s);
+        if (!rate) return {ffsim::REPLY_REJECTED, "formation set --rotation: " + rate.error().message};
+        alpha_dot = *rate;
       }
       for (const auto& p : f.phases) {
         const auto it = guidance_in_force.find(p.sc_id);
@@ -568,12 +699,15 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
               archive.insert(x);
             }
             if constexpr (std::is_same_v<T, ffsim::StepStatus>) {
+              const bool newest = x.step() >= summary.last_step;  // a replayed one is older
               summary.last_step = std::max(summary.last_step, x.step());
               archive_step_events(x);
               for (const auto& d : x.dropped())
                 if (d.kind() == ffsim::KIND_SPACECRAFT) dropped_ids.insert(d.id());
-              status_live = x.live_ids();
-              status_t = x.t();
+              if (newest) {
+                status_live = x.live_ids();
+                status_t = x.t();
+              }
               if (x.final_step()) {
                 summary.final_step_seen = true;
                 final_live = x.live_ids();
@@ -646,7 +780,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
         decide(next_decision);
         ffsim::GroundStep gs;
         gs.step(next_decision);
-        gs.ground_session(1);
+        gs.ground_session(session);
         ground_step_writer.write(gs);
         spdlog::debug("ground step k={}", next_decision);
         next_decision += period;

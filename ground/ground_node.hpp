@@ -24,6 +24,7 @@ struct GroundNodeOptions {
   std::string archive_path;
   std::string scenario_text;  // for run_info
   std::string git_hash;
+  bool resume = false;  // continue the archive as the next ground session (a restart after a crash)
 };
 
 struct GroundRunSummary {

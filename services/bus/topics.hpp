@@ -42,6 +42,7 @@ inline constexpr std::string_view playback_housekeeping = "ffsim/tm/playback/hou
 inline constexpr std::string_view playback_nav = "ffsim/tm/playback/nav";
 inline constexpr std::string_view playback_maneuver = "ffsim/tm/playback/maneuver";
 inline constexpr std::string_view playback_truth = "ffsim/tm/playback/truth";
+inline constexpr std::string_view playback_step_status = "ffsim/tm/playback/step_status";
 inline constexpr std::string_view watermark = "ffsim/ground/watermark";
 inline constexpr std::string_view chief = "ffsim/ground/chief";
 inline constexpr std::string_view guidance = "ffsim/ground/guidance";
@@ -52,7 +53,7 @@ inline constexpr std::string_view console_reply = "ffsim/console/reply";
 
 // Ready is transient-local (not lockstep as DESIGN once said) so a member's Ready is not lost when the
 // world's reader matches after it was written.
-inline constexpr std::array<TopicRow, 20> kTopics{{
+inline constexpr std::array<TopicRow, 21> kTopics{{
     {topic::ready, "ffsim::Ready", "kind, id", QosRow::state, QosRow::state, PartitionRule::none,
      "every member", "world"},
     {topic::sensors, "ffsim::SensorFrame", "sc_id", QosRow::lockstep, QosRow::lockstep,
@@ -81,6 +82,8 @@ inline constexpr std::array<TopicRow, 20> kTopics{{
     {topic::playback_maneuver, "ffsim::ManeuverReport", "sc_id", QosRow::command, QosRow::archive_reader,
      PartitionRule::none, "spacecraft", "ground (after a restart)"},
     {topic::playback_truth, "ffsim::TruthFrame", "", QosRow::command, QosRow::archive_reader,
+     PartitionRule::none, "world", "ground (after a restart)"},
+    {topic::playback_step_status, "ffsim::StepStatus", "", QosRow::command, QosRow::archive_reader,
      PartitionRule::none, "world", "ground (after a restart)"},
     {topic::watermark, "ffsim::ArchiveWatermark", "sc_id", QosRow::state, QosRow::state, PartitionRule::none,
      "ground", "spacecraft, world"},

@@ -165,11 +165,9 @@ int run(const RunOptions& o) {
     a.insert(a.end(), {"--log-level", level == "info" ? "warn" : level});
     return a;
   };
-  {
-    auto a = scenario_args;
-    a.insert(a.end(), {"--archive", archive});
-    children.push_back(spawn("ground", argv_of("ffsim-ground", a), false));
-  }
+  auto ground_args = scenario_args;
+  ground_args.insert(ground_args.end(), {"--archive", archive});
+  children.push_back(spawn("ground", argv_of("ffsim-ground", ground_args), false));
   // Spacecraft processes: K flight-software parts each (K = --spacecraft-per-process), one participant per
   // spacecraft either way.
   int participant_id = 2;
@@ -217,6 +215,14 @@ int run(const RunOptions& o) {
   const auto wall0 = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point world_done{};
   bool terminated = false, force_killed = false;
+  // ground.restart: on-failure (DESIGN §6): a ground that dies while the world runs is started again once,
+  // with
+  // --resume, after its old participant's lease has expired everywhere (2 s lease, 0.5 s announcements):
+  // before that, a participant announcing ffsim:ground=0 is taken for an impostor (services/bus).
+  int ground_restarts = 0;
+  bool ground_restart_due = false;
+  std::chrono::steady_clock::time_point ground_restart_at{};
+  std::vector<int> ground_failures;  // exit codes of the grounds that were restarted
   std::chrono::steady_clock::time_point terminated_at{};
   // SIGTERM to every member still running; one that has not exited 5 s later is SIGKILLed (a process can hang
   // inside Fast DDS's participant teardown, seen after a peer vanished mid-run), so `ffsim run` always ends.
@@ -278,7 +284,34 @@ int run(const RunOptions& o) {
       if (::waitpid(c.pid, &c.status, WNOHANG) == c.pid) {
         c.exited = true;
         if (&c == &world) world_done = std::chrono::steady_clock::now();
+        const bool failed_ground = c.name == "ground" && !(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0);
+        if (failed_ground && !world.exited && !terminated && ground_restarts == 0 &&
+            s.ground.restart == scenario::RestartPolicy::on_failure) {
+          spdlog::warn("ground (pid {}) died ({}): restarting it with --resume in 4 s", c.pid,
+                       WIFSIGNALED(c.status) ? fmt::format("signal {}", WTERMSIG(c.status))
+                                             : fmt::format("exit {}", WEXITSTATUS(c.status)));
+          ground_restart_due = true;
+          ground_restart_at = std::chrono::steady_clock::now() + std::chrono::seconds(4);
+        }
       }
+    }
+    if (ground_restart_due && (world.exited || terminated)) {
+      spdlog::warn("the run ended before the ground could be restarted");
+      ground_restart_due = false;
+    }
+    if (ground_restart_due && std::chrono::steady_clock::now() >= ground_restart_at) {
+      ground_restart_due = false;
+      Child& ground = children.front();
+      ground_failures.push_back(WIFEXITED(ground.status) ? WEXITSTATUS(ground.status)
+                                                         : 128 + WTERMSIG(ground.status));
+      auto a = ground_args;
+      a.push_back("--resume");
+      ground = spawn("ground", argv_of("ffsim-ground", a), false);
+      ++ground_restarts;
+      run_json["pids"]["ground"] = ground.pid;
+      run_json["ground_restarts"] = ground_restarts;
+      std::ofstream(dir / "run.json") << run_json.dump(2) << '\n';
+      spdlog::warn("ground restarted: pid {}", ground.pid);
     }
     // Members still running 15 s after the world ended are stopped.
     if (world.exited && !terminated &&
@@ -307,6 +340,7 @@ int run(const RunOptions& o) {
     }
   }
   run_json["exit_codes"] = exits;
+  if (!ground_failures.empty()) run_json["ground_failures"] = ground_failures;
   run_json["wall_s"] = wall_s;
   std::ofstream(dir / "run.json") << run_json.dump(2) << '\n';
 

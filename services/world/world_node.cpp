@@ -15,6 +15,7 @@
 #include "services/bus/endpoint.hpp"
 #include "services/bus/error.hpp"
 #include "services/bus/ready.hpp"
+#include "services/bus/recorder.hpp"
 #include "services/bus/step_buffer.hpp"
 #include "services/world/world_core.hpp"
 
@@ -67,13 +68,24 @@ class Decisions {
   std::map<std::uint32_t, std::vector<std::pair<std::uint32_t, std::uint64_t>>> guidance_;
 };
 
-// Members whose participant disappeared (DESIGN §4: dropped at once, not after the timeout).
+// Members whose participant disappeared (DESIGN §4: dropped at once, not after the timeout). A spacecraft
+// lost is lost for good; the ground is lost while no ground participant is present (a restarted ground is a
+// new participant: DESIGN §6).
 class LostMembers {
  public:
   void lose(const bus::PeerIdentity& who) {
     std::lock_guard lock(mutex_);
     if (who.kind == "sc") spacecraft_.insert(who.id);
-    if (who.kind == "ground") ground_ = true;
+    if (who.kind == "ground") {
+      grounds_present_ = std::max(0, grounds_present_ - 1);
+      ground_ = grounds_present_ == 0;
+    }
+  }
+  void found(const bus::PeerIdentity& who) {
+    std::lock_guard lock(mutex_);
+    if (who.kind != "ground") return;
+    ++grounds_present_;
+    ground_ = false;
   }
   bool spacecraft(std::uint32_t id) const {
     std::lock_guard lock(mutex_);
@@ -88,6 +100,7 @@ class LostMembers {
   mutable std::mutex mutex_;
   std::set<std::uint32_t> spacecraft_;
   bool ground_ = false;
+  int grounds_present_ = 0;
 };
 
 ThrustCommand to_command(const ffsim::Actuation& a) {
@@ -169,6 +182,41 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
   }
   bus::Writer<ffsim::TruthFrame> truth(participant, bus::topic::truth);
   bus::Writer<ffsim::StepStatus> status(participant, bus::topic::step_status);
+  // What we keep past the ground's watermark of our own samples, replayed to a ground of a new session
+  // (DESIGN §6; the same scheme as a spacecraft's, spacecraft_node.cpp).
+  bus::Writer<ffsim::TruthFrame> playback_truth(participant, bus::topic::playback_truth);
+  bus::Writer<ffsim::StepStatus> playback_status(participant, bus::topic::playback_step_status);
+  bus::Recorder<ffsim::TruthFrame> kept_truth(s.recorder.max_steps);
+  bus::Recorder<ffsim::StepStatus> kept_status(s.recorder.max_steps);
+  std::atomic<std::uint64_t> committed{bus::kNothingCommitted};
+  std::atomic<std::uint32_t> ground_session{1};
+  bus::Reader<ffsim::ArchiveWatermark> watermark_reader(
+      participant, bus::topic::watermark,
+      [&](const ffsim::ArchiveWatermark& w, const bus::SampleOrigin& origin) {
+        if (!bus::spoken_by(origin, "ground", 0) || w.sc_id() != ffsim::WORLD_SOURCE_ID) return;
+        committed = w.committed_step();
+        if (w.ground_session() > ground_session) ground_session = w.ground_session();
+      });
+  std::uint32_t replayed_session = 1;
+  const auto record_and_replay = [&] {
+    if (const auto c = committed.load(); c != bus::kNothingCommitted) {
+      kept_truth.committed(c);
+      kept_status.committed(c);
+    }
+    if (ground_session > replayed_session && playback_truth.matched() > 0 && playback_status.matched() > 0) {
+      replayed_session = ground_session;
+      spdlog::info("replaying {} truth frames and step statuses to ground session {}", kept_truth.size(),
+                   replayed_session);
+      kept_truth.start_replay();
+      kept_status.start_replay();
+    }
+    constexpr std::size_t kChunk = 64;
+    const auto none_pending = std::chrono::milliseconds(0);
+    if (kept_truth.replaying() && playback_truth.wait_for_acknowledgments(none_pending))
+      kept_truth.replay_some(kChunk, [&](const auto& x) { playback_truth.write(x); });
+    if (kept_status.replaying() && playback_status.wait_for_acknowledgments(none_pending))
+      kept_status.replay_some(kChunk, [&](const auto& x) { playback_status.write(x); });
+  };
 
   std::atomic<std::uint64_t> foreign{0};
   bus::StepBuffer<ffsim::Actuation> actuations;
@@ -198,7 +246,8 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
   bus::ReadyTracker ready(participant);
   LostMembers lost;
   const bus::PeerCallbackScope on_peer(participant, [&](bus::PeerEvent event, const bus::PeerInfo& info) {
-    if (event == bus::PeerEvent::discovered || !info.identity) return;
+    if (!info.identity) return;
+    if (event == bus::PeerEvent::discovered) return lost.found(*info.identity);
     lost.lose(*info.identity);
     actuations.wake();
     ground_steps.wake();
@@ -226,6 +275,8 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
   if (o.expect_ground && status.wait_for_matched(1, ready_timeout) < 1)
     throw bus::Timeout("step_status reader (ground) unmatched");
   bool ground_present = o.expect_ground;
+  std::uint32_t barrier_session = 1;        // the ground session the barrier waits for
+  std::optional<std::uint64_t> readmit_at;  // a returned ground joins the barrier at this step
   if (ground_present) {
     const auto until = Clock::now() + ready_timeout;
     while (!decisions.has_chief() && Clock::now() < until)
@@ -302,6 +353,7 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
       tf.spacecraft().push_back(truth_of(core.truth(id), k, t));
     }
     truth.write(tf);
+    kept_truth.keep(tf, k);
     const auto gathered = actuations.wait_for_all(live, k, Clock::now() + member_timeout,
                                                   [&](std::uint32_t id) { return lost.spacecraft(id); });
     std::map<std::uint32_t, ThrustCommand> commands;
@@ -314,7 +366,24 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
     if (auto r = core.advance(commands, live); !r) throw RuntimeError(r.error().message);
     actuations.drop_before(k + 1);
 
-    const bool decision_step = s.ground.decision_period_steps > 0 && k % s.ground.decision_period_steps == 0;
+    const std::uint64_t period = s.ground.decision_period_steps;
+    // A ground that came back (a new session's Ready, DESIGN §6) rejoins the barrier at the second decision
+    // step from now: it decides from (its first StepStatus / period + 2) · period, and that StepStatus is
+    // not later than this step.
+    if (!ground_present && o.expect_ground && period > 0 && !readmit_at && !lost.ground()) {
+      if (const auto r = ready.ready_of({ffsim::KIND_GROUND, 0});
+          r && r->ground_session() > barrier_session) {
+        readmit_at = (k / period + 2) * period;
+        barrier_session = r->ground_session();
+        spdlog::warn("ground session {} is back k={}: in the barrier from step {}", barrier_session, k,
+                     *readmit_at);
+      }
+    }
+    if (readmit_at && k >= *readmit_at) {
+      ground_present = true;
+      readmit_at.reset();
+    }
+    const bool decision_step = period > 0 && k % period == 0;
     if (decision_step && ground_present) {
       const auto g =
           ground_steps.wait_for_all(std::vector<std::uint32_t>{0}, k, Clock::now() + member_timeout,
@@ -334,6 +403,8 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
     st.deterministic(summary.deterministic);
     st.final_step(k + 1 == steps || live.empty());
     status.write(st);
+    kept_status.keep(st, k);
+    record_and_replay();
     summary.steps_done = k + 1;
     if (o.progress && (k % 10 == 0 || k + 1 == steps)) {
       std::printf("{\"step\":%llu,\"steps\":%llu,\"t\":%.3f,\"live\":%zu}\n",
@@ -343,9 +414,17 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
     if (live.empty()) break;
   }
   if (foreign > 0) spdlog::warn("foreign actuation samples rejected count={}", foreign.load());
+  // A replay still going on when the run ends is finished first (bounded).
+  const auto replay_until = Clock::now() + member_timeout;
+  while ((kept_truth.replaying() || kept_status.replaying()) && Clock::now() < replay_until) {
+    record_and_replay();
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
   // The final StepStatus and the truth must reach everyone (the ground may lag) before the participant goes.
   const auto ack_timeout = std::chrono::duration_cast<std::chrono::milliseconds>(member_timeout);
-  if (!truth.wait_for_acknowledgments(ack_timeout) || !status.wait_for_acknowledgments(ack_timeout)) {
+  if (!truth.wait_for_acknowledgments(ack_timeout) || !status.wait_for_acknowledgments(ack_timeout) ||
+      !playback_truth.wait_for_acknowledgments(ack_timeout) ||
+      !playback_status.wait_for_acknowledgments(ack_timeout)) {
     spdlog::warn("truth or step status not acknowledged by every reader before exit");
   }
   return summary;

@@ -3,8 +3,6 @@
 // test's network namespace, and the console as its own participant on the run's domain, found from
 // runs/*/run.json. The tests run in order on that one run; the last waits for its end and reads the archive.
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -37,18 +35,11 @@ class ConsoleLive : public ::testing::Test {
     temp_ = new ffsim::test::TempDir("ffsim-console-live");
     runs_ = temp_->path() / "runs";
     archive_ = temp_->path() / "live.db";
-    const std::string log = (temp_->path() / "run.txt").string();
-    launcher_ = ::fork();
-    if (launcher_ == 0) {
-      const std::string ffsim = ffsim::test::binary_dir() + "/bin/ffsim";
-      const std::string scenario = ffsim::test::source_dir() + "/scenarios/demo.yaml";
-      const std::string duration = "duration_s=" + std::to_string(kDurationS);
-      std::freopen(log.c_str(), "w", stdout);
-      std::freopen(log.c_str(), "a", stderr);
-      ::execl(ffsim.c_str(), ffsim.c_str(), "run", scenario.c_str(), "--set", duration.c_str(), "--realtime",
-              "50", "--runs-dir", runs_.c_str(), "--archive", archive_.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
+    run_ =
+        new ffsim::test::BackgroundFfsim({"run", ffsim::test::source_dir() + "/scenarios/demo.yaml", "--set",
+                                          "duration_s=" + std::to_string(kDurationS), "--realtime", "50",
+                                          "--runs-dir", runs_.string(), "--archive", archive_.string()},
+                                         temp_->path() / "run.txt");
     // Up when the console sees every spacecraft's telemetry.
     for (int i = 0; i < 60; ++i) {
       if (console("status --timeout 2").exit_code == 0) return;
@@ -57,24 +48,8 @@ class ConsoleLive : public ::testing::Test {
     ADD_FAILURE() << "the run never answered `console status`";
   }
   static void TearDownTestSuite() {
-    if (launcher_ > 0 && !ended_) {
-      ::kill(launcher_, SIGTERM);
-      int status = 0;
-      ::waitpid(launcher_, &status, 0);
-    }
+    delete run_;  // stops the run if a test failed before its end
     delete temp_;
-  }
-  // The launcher's exit code once it has ended (bounded).
-  static int wait_for_run_end() {
-    int status = 0;
-    for (int i = 0; i < 3000; ++i) {
-      if (::waitpid(launcher_, &status, WNOHANG) == launcher_) {
-        ended_ = true;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    return -2;
   }
   static ffsim::test::Outcome console(const std::string& args) {
     return run_ffsim("console " + args + " --runs-dir " + runs_.string(), temp_->path());
@@ -88,8 +63,7 @@ class ConsoleLive : public ::testing::Test {
 
   static inline ffsim::test::TempDir* temp_ = nullptr;
   static inline fs::path runs_, archive_;
-  static inline pid_t launcher_ = -1;
-  static inline bool ended_ = false;
+  static inline ffsim::test::BackgroundFfsim* run_ = nullptr;
   static inline std::uint64_t safe_effective_ = 0, chief_effective_ = 0, formation_effective_ = 0;
 };
 
@@ -184,7 +158,7 @@ TEST_F(ConsoleLive, ChiefAssignAndFormationSet) {
   auto r = console("chief assign 2 --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   chief_effective_ = json_of(r)["effective_step"];
-  r = console("formation set --rotation on --json");
+  r = console("formation set --rotation off --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   formation_effective_ = json_of(r)["effective_step"];
   EXPECT_GE(formation_effective_, chief_effective_);
@@ -202,9 +176,8 @@ TEST_F(ConsoleLive, EventsListTheRequests) {
 TEST_F(ConsoleLive, TheArchiveRecordsTheRequestsAndTheirEffects) {
   ASSERT_GT(safe_effective_, 0u);
   ASSERT_GT(chief_effective_, 0u);
-  ::kill(launcher_, SIGINT);  // Ctrl-C: everything stops cleanly, the archive stays consistent
-  const int code = wait_for_run_end();
-  EXPECT_NE(code, -2) << "the run ended";
+  ::kill(run_->pid(), SIGINT);  // Ctrl-C: everything stops cleanly, the archive stays consistent
+  ASSERT_TRUE(run_->wait(std::chrono::seconds(60))) << "the run ended";
   Archive a(archive_.string(), {Archive::Mode::read_only});
   EXPECT_EQ(a.integrity_check(), "ok");
   const auto count = [&](const std::string& sql) { return std::stoll(a.query(sql).rows.at(0).at(0)); };
@@ -225,21 +198,26 @@ TEST_F(ConsoleLive, TheArchiveRecordsTheRequestsAndTheirEffects) {
             (std::vector<std::string>{"2", "operator request", std::to_string(chief_effective_)}));
   EXPECT_EQ(count("SELECT MIN(step) FROM housekeeping WHERE sc_id = 2 AND role = 1"),
             static_cast<std::int64_t>(chief_effective_));
-  // The rotation: every slotted spacecraft's guidance version 2 carries the book's α̇ (10.52), with the phase
-  // continuous at the effective step.
+  // The rotation: the demo rotates from step 0 (ground.fuel_balancing auto: a PCO rotates), so every slotted
+  // spacecraft's guidance version 1 carries the book's α̇ (10.52); `--rotation off` made version 2 stop it,
+  // with the phase continuous at the effective step.
   const auto rates = ffsim::ground::formation_phase_rates({6878137.0, 0.0, 97.4 * std::numbers::pi / 180.0},
                                                           ffsim::astro::kEgm96);
   ASSERT_TRUE(rates);
   const auto g = a.query(
-      "SELECT n.sc_id, n.alpha_dot_radps, n.alpha0_rad, o.alpha0_rad, n.effective_step, n.ref_t "
+      "SELECT n.sc_id, n.alpha_dot_radps, n.alpha0_rad, o.alpha0_rad, n.effective_step, n.ref_t, "
+      "o.alpha_dot_radps "
       "FROM guidance n JOIN guidance o ON o.sc_id = n.sc_id AND o.version = 1 "
       "WHERE n.version = 2 ORDER BY n.sc_id",
       0);
   ASSERT_EQ(g.rows.size(), 3u) << "sc 2, 3, 4 (sc 1 sits at the reference)";
   for (const auto& row : g.rows) {
-    EXPECT_DOUBLE_EQ(std::stod(row[1]), rates->alpha_dot_radps) << "sc " << row[0];
+    EXPECT_EQ(std::stod(row[1]), 0.0) << "sc " << row[0];
+    EXPECT_DOUBLE_EQ(std::stod(row[6]), rates->alpha_dot_radps) << "sc " << row[0];
     const double t_e = std::stod(row[4]) * 1.0 - std::stod(row[5]);  // dt = 1 s
-    EXPECT_NEAR(std::stod(row[2]) + std::stod(row[1]) * t_e, std::stod(row[3]), 1e-9) << "sc " << row[0];
+    EXPECT_NEAR(std::stod(row[2]) + std::stod(row[1]) * t_e, std::stod(row[3]) + std::stod(row[6]) * t_e,
+                1e-9)
+        << "sc " << row[0];
   }
   // A new slot: a deputy that was keeping its slot reconfigures from the effective step (sc 4); one in safe
   // mode stays there (sc 3); the chief keeps no slot (sc 2).

@@ -467,3 +467,68 @@ TEST(Run, KeepOutApproachSafesTheClosingSpacecraft) {
   EXPECT_EQ(count(a, "SELECT COUNT(*) FROM housekeeping WHERE sc_id <> 4 AND mode = 3"), 0);
   EXPECT_EQ(count(a, "SELECT COUNT(*) FROM maneuver WHERE sc_id = 4 AND step >= 61"), 0);
 }
+
+// Lossless archive across a ground restart (issue 6 item 4, DESIGN §6): the ground SIGKILLed mid-run is
+// restarted once by `ffsim run` with --resume (ground.restart: on-failure) as session 2; the spacecraft and
+// the world replay on ffsim/tm/playback what they kept past its last watermark, so afterwards every table
+// holds every step of every spacecraft exactly once and the file is sound. Paced at 100 × real time so the
+// kill lands mid-run (2400 steps: 24 s of wall time at least).
+TEST(Run, KilledGroundRestartsAndTheArchiveLosesNothing) {
+  Tmp tmp;
+  const auto archive = tmp.dir / "g.db";
+  const auto runs = tmp.dir / "runs";
+  constexpr int kSteps = 2400, kSpacecraft = 4;
+  ffsim::test::BackgroundFfsim run(
+      {"run", demo(), "--set", "duration_s=" + std::to_string(kSteps), "--realtime", "100", "--runs-dir",
+       runs.string(), "--archive", archive.string()},
+      tmp.dir / "run.txt");
+  // The ground's pid from run.json, once the archive has committed a few hundred steps.
+  int ground_pid = 0;
+  for (int i = 0; i < 600 && ground_pid == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (!fs::exists(archive)) continue;
+    try {
+      Archive a(archive.string(), {Archive::Mode::read_only});
+      if (count(a, "SELECT COALESCE(MAX(step), 0) FROM step_status") < 600) continue;
+    } catch (const std::exception&) {
+      continue;  // not an archive yet
+    }
+    for (const auto& d : fs::directory_iterator(runs)) {
+      std::ifstream in(d.path() / "run.json");
+      std::stringstream ss;
+      ss << in.rdbuf();
+      std::smatch m;
+      const std::string text = ss.str();
+      if (std::regex_search(text, m, std::regex("\"ground\": (\\d+)"))) ground_pid = std::stoi(m[1]);
+    }
+  }
+  ASSERT_GT(ground_pid, 0) << "the run never got going";
+  ASSERT_EQ(::kill(ground_pid, SIGKILL), 0);
+  const auto code = run.wait(std::chrono::seconds(180));
+  ASSERT_TRUE(code) << "the run ended";
+  std::ifstream log(tmp.dir / "run.txt");
+  const std::string out{std::istreambuf_iterator<char>(log), std::istreambuf_iterator<char>()};
+  EXPECT_EQ(*code, 0) << out;
+  EXPECT_NE(out.find("ground restarted"), std::string::npos) << out;
+  Archive a(archive.string(), {Archive::Mode::read_only});
+  EXPECT_EQ(a.integrity_check(), "ok");
+  EXPECT_EQ(a.run_info().at("ground_session"), "2");
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM event WHERE kind = 'ground_resumed' AND detail = 'session=2'"), 1);
+  // Every step of every spacecraft, once (the UNIQUE keys make a duplicate impossible; counted anyway).
+  std::int64_t lost = 0;
+  for (const auto& [table, per_step] :
+       std::vector<std::pair<std::string, int>>{{"housekeeping", kSpacecraft},
+                                                {"nav_state", kSpacecraft},
+                                                {"truth_state", kSpacecraft},
+                                                {"range_measurement", kSpacecraft * (kSpacecraft - 1)},
+                                                {"step_status", 1}}) {
+    const auto rows = count(a, "SELECT COUNT(*) FROM " + table);
+    EXPECT_EQ(rows, std::int64_t{kSteps} * per_step) << table;
+    EXPECT_EQ(count(a, "SELECT COUNT(DISTINCT step) FROM " + table), kSteps) << table;
+    lost += std::int64_t{kSteps} * per_step - rows;
+  }
+  std::printf("ground SIGKILLed and restarted: rows lost %lld\n", static_cast<long long>(lost));
+  // The world went on without the ground, then took the restarted one back into the barrier.
+  EXPECT_GT(count(a, "SELECT COUNT(*) FROM step_status WHERE ground_present = 0"), 0);
+  EXPECT_EQ(count(a, "SELECT ground_present FROM step_status WHERE step = " + std::to_string(kSteps - 1)), 1);
+}

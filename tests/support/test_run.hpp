@@ -2,13 +2,20 @@
 // What the tests that run ffsim's programs share: where the source and build trees are (FFSIM_SOURCE_DIR and
 // FFSIM_BINARY_DIR, set by CTest: cmake/FfsimHelpers.cmake), a private temporary directory removed at the
 // end even when the test fails, and `ffsim ARGS` run with its output captured.
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace ffsim::test {
 
@@ -57,5 +64,51 @@ inline Outcome run_ffsim(const std::string& args, const std::filesystem::path& d
   o.output = ss.str();
   return o;
 }
+
+// `<build>/bin/ffsim ARGS` started in the background (output in LOG); stopped with SIGTERM and reaped when
+// destroyed if it still runs, so a failing test leaves no process behind.
+class BackgroundFfsim {
+ public:
+  BackgroundFfsim(const std::vector<std::string>& args, const std::filesystem::path& log) {
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      const std::string exe = binary_dir() + "/bin/ffsim";
+      std::vector<char*> argv{const_cast<char*>(exe.c_str())};
+      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      if (!std::freopen(log.c_str(), "w", stdout) || ::dup2(STDOUT_FILENO, STDERR_FILENO) < 0) ::_exit(126);
+      ::execv(exe.c_str(), argv.data());
+      ::_exit(127);
+    }
+  }
+  ~BackgroundFfsim() {
+    if (pid_ > 0 && !code_) {
+      ::kill(pid_, SIGTERM);
+      int status = 0;
+      ::waitpid(pid_, &status, 0);
+    }
+  }
+  BackgroundFfsim(const BackgroundFfsim&) = delete;
+  BackgroundFfsim& operator=(const BackgroundFfsim&) = delete;
+
+  pid_t pid() const { return pid_; }
+  // Its exit code (128 + signal when killed) once it has ended, or nothing after `timeout`.
+  std::optional<int> wait(std::chrono::seconds timeout) {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (!code_ && std::chrono::steady_clock::now() < until) {
+      int status = 0;
+      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+        code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+    }
+    return code_;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  std::optional<int> code_;
+};
 
 }  // namespace ffsim::test

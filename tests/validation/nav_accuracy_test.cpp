@@ -5,8 +5,8 @@
 // record. Criteria: LOS-to-chief RMS with ranging ≤ 1/3 of without; relative-state NEES inside its 95 % χ²(6)
 // band on ≥ 90 % of steps; UKF position RMS ≤ 1.1 × EKF. The 3D position ratio (ranging on/off) is asserted ≤
 // 0.85 as a regression guard: the issue asks 0.6, which this filter does not reach yet (measured ≈ 0.8:
-// ranging to the chief fixes the line of sight only; partner links are fused only from a better-informed partner,
-// and in the demo the three deputies are equally informed, so they are skipped).
+// ranging to the chief fixes the line of sight only; partner links are fused only from a better-informed
+// partner, and in the demo the three deputies are equally informed, so they are skipped).
 
 #include <sys/wait.h>
 
@@ -126,18 +126,26 @@ nlohmann::json five_orbits(const fs::path& tmp, const std::string& name, const s
 // Formation keeping over 5 orbits of the demo (issue 5, Done when): after the first orbit every deputy stays
 // within 50 m of its slot, and with the two-impulse law its cross-track Δv per orbit is within 25 % of book
 // (10.47), 3πρJn₀ sin²i₀ |cos α(0)| with J = J2 (R_e/a)² (4.78 mm/s at α(0) = 0, half that at 120° and 240°).
-// The DLQR law keeps the same 50 m; both laws' Δv are printed side by side.
+// (10.47) is the cost of fixed phases, so these runs turn the demo's formation rotation off
+// (ground.fuel_balancing=none). The DLQR law keeps the same 50 m; both laws' Δv are printed side by side.
+//
+// Formation rotation (issue 6, Done when), the demo as it is: every slot's FormationGuidance carries the
+// book's α̇ (10.52), the deputies keep within 50 m of their moving slots (the analysis's reference phase
+// advances at the guidance's α̇), and the cross-track Δv per orbit, unequal across fixed phases (|cos α(0)|),
+// comes closer together: its spread across the deputies shrinks.
 TEST(FormationKeeping, FiveOrbitsGveAndLqr) {
   Tmp tmp;
-  const auto gve = five_orbits(tmp.dir, "gve", "");
-  const auto lqr = five_orbits(tmp.dir, "lqr", "--set control.law=lqr");
+  const auto gve = five_orbits(tmp.dir, "gve", "--set ground.fuel_balancing=none");
+  const auto lqr = five_orbits(tmp.dir, "lqr", "--set ground.fuel_balancing=none --set control.law=lqr");
+  const auto rot = five_orbits(tmp.dir, "rot", "");
   const double mu = 3.986004415e14, re = 6378136.3, j2 = 1.0826267e-3;  // EGM96 constants of the demo
   const double a = 6878137.0, inc = 97.4 * M_PI / 180.0, rho = 500.0;
   const double n = std::sqrt(mu / (a * a * a)), jn = j2 * (re / a) * (re / a);
   const std::map<int, double> alpha0_deg = {{2, 0.0}, {3, 120.0}, {4, 240.0}};
   std::printf(
       "sc   GVE dv_l2 mm/s  GVE cross-track mm/s/orbit (book)  GVE max err m   LQR dv_l2 mm/s  LQR max err "
-      "m\n");
+      "m   rotating: cross-track mm/s/orbit  max err m\n");
+  double fixed_min = 1e9, fixed_max = 0, rot_min = 1e9, rot_max = 0;
   for (std::size_t i = 0; i < gve.size(); ++i) {
     const int id = gve[i]["sc_id"].get<int>();
     if (!alpha0_deg.contains(id)) continue;
@@ -146,11 +154,38 @@ TEST(FormationKeeping, FiveOrbitsGveAndLqr) {
     const double dvz = gve[i]["dv_cross_track_per_orbit_mps"].get<double>();
     const double gmax = gve[i]["formation_error_max_after_first_orbit_m"].get<double>();
     const double lmax = lqr[i]["formation_error_max_after_first_orbit_m"].get<double>();
-    std::printf("%2d   %14.2f  %14.3f (%5.3f)              %13.1f   %14.2f  %13.1f\n", id,
+    const double rdvz = rot[i]["dv_cross_track_per_orbit_mps"].get<double>();
+    const double rmax = rot[i]["formation_error_max_after_first_orbit_m"].get<double>();
+    std::printf("%2d   %14.2f  %14.3f (%5.3f)              %13.1f   %14.2f  %13.1f   %31.3f  %9.1f\n", id,
                 1e3 * gve[i]["dv_used_mps"].get<double>(), 1e3 * dvz, 1e3 * book, gmax,
-                1e3 * lqr[i]["dv_used_mps"].get<double>(), lmax);
+                1e3 * lqr[i]["dv_used_mps"].get<double>(), lmax, 1e3 * rdvz, rmax);
+    fixed_min = std::min(fixed_min, dvz);
+    fixed_max = std::max(fixed_max, dvz);
+    rot_min = std::min(rot_min, rdvz);
+    rot_max = std::max(rot_max, rdvz);
+    EXPECT_LE(rmax, 50.0) << "sc " << id << " rotating slot";
     EXPECT_LE(gmax, 50.0) << "sc " << id << " GVE";
     EXPECT_LE(lmax, 50.0) << "sc " << id << " LQR";
     EXPECT_NEAR(dvz, book, 0.25 * book) << "sc " << id << " cross-track Δv per orbit vs (10.47)";
   }
+  std::printf(
+      "cross-track Δv per orbit, spread across deputies: fixed phases %.3f mm/s, rotating %.3f mm/s\n",
+      1e3 * (fixed_max - fixed_min), 1e3 * (rot_max - rot_min));
+  EXPECT_LT(rot_max - rot_min, fixed_max - fixed_min) << "formation rotation balances the deputies' cost";
+  // The rate in every deputy's guidance is the book's (10.52): −(16/17)(¾ J n sin²i) − ω̇0/17, in rad/s.
+  const double k = -1.5 * jn * n, argp_dot = -k * (2.0 - 2.5 * std::pow(std::sin(inc), 2));
+  const double alpha_dot = -(16.0 / 17.0) * 0.75 * jn * n * std::pow(std::sin(inc), 2) - argp_dot / 17.0;
+  int code = -1;
+  const auto q =
+      sh(kBinary + "/bin/ffsim console archive query --json --file " + (tmp.dir / "rot.db").string() +
+             " \"SELECT DISTINCT alpha_dot_radps FROM guidance WHERE rho_m > 0\"",
+         code);
+  ASSERT_EQ(code, 0) << q;
+  const auto rows = nlohmann::json::parse(q)["rows"];
+  ASSERT_EQ(rows.size(), 1u) << q;
+  const double published =
+      rows[0][0].is_string() ? std::stod(rows[0][0].get<std::string>()) : rows[0][0].get<double>();
+  std::printf("α̇ in FormationGuidance %.6f °/day, book (10.52) %.6f °/day\n", published * 86400 * 180 / M_PI,
+              alpha_dot * 86400 * 180 / M_PI);
+  EXPECT_NEAR(published, alpha_dot, 1e-6 * std::fabs(alpha_dot)) << "p̄ = ā(1 − ē²) = ā here (ē = 0)";
 }

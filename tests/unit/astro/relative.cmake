@@ -8,4 +8,5 @@ ffsim_add_unit_test(astro_relative_test
   DEPS ffsim_astro)
 ffsim_add_unit_test(astro_range_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/range/range_test.cpp DEPS ffsim_astro)
 ffsim_add_unit_test(astro_formation_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/formation/formation_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/formation/reference_orbit_test.cpp
   DEPS ffsim_astro)
