@@ -4,7 +4,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <condition_variable>
+#include <cstdlib>
 #include <ctime>
 #include <deque>
 #include <limits>
@@ -19,6 +21,7 @@
 #include <fmt/core.h>
 #include <spdlog/spdlog.h>
 
+#include "astro/formation/reference_orbit.hpp"
 #include "ground/segment/archive.hpp"
 #include "ground/segment/chief_policy.hpp"
 #include "ground/segment/fuel_policy.hpp"
@@ -200,7 +203,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
 
   bus::ParticipantOptions po;
   po.domain_id = o.domain_id;
-  po.participant_id = 1;
+  po.participant_id = o.participant_id;
   po.identity = {"ground", 0};
   po.multi_host = o.multi_host;
   po.qos_file = o.qos_file;
@@ -485,6 +488,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   std::size_t scripted_done = 0;
   std::set<std::pair<std::uint32_t, std::uint32_t>> keep_out_pairs;  // pairs in alert at the last decision
   std::set<std::uint32_t> keep_out_safed;  // commanded to safe mode by keep-out (once each)
+  std::string last_rotation_decline;       // the chief-rotation decline last archived (one event per change)
   const double reference_n_radps = std::sqrt(s.earth().mu_m3ps2 / std::pow(s.chief.mean.a_m, 3));
   const auto reply = [&](const PendingCommand& pc, std::uint8_t status, std::uint64_t effective,
                          const std::string& text) {
@@ -597,7 +601,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
         archive.insert(g);
         ++changed;
       }
-      wrote_guidance = changed > 0;
+      wrote_guidance = wrote_guidance || changed > 0;
       return {ffsim::REPLY_OK,
               fmt::format("{} slot{} from step {}{}", changed, changed == 1 ? "" : "s", k + 1,
                           alpha_dot ? fmt::format(", α̇ = {:.6g}°/day",
@@ -626,12 +630,82 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
       return set_formation(std::get<FormationSetCommand>(*parsed));
     };
 
+    // A new chief: every slot is re-expressed about it, so the formation keeps its shape. A PCO/GCO slot is
+    // linear in its phasor ρ·e^{iα} (book 6.69–6.74, the no-drift δa of 8.15 too), so slot_i − slot_new is
+    // again a PCO/GCO slot at the same α̇; an along-track slot is an offset. The new chief sits at the
+    // reference (no chief maneuvers), the old one, if alive, takes −slot_new.
+    // After a chief loss this is the virtual chief (DESIGN §5): the formation reference stays where the lost
+    // chief was, at −slot_new from the new chief, and the new chief keeps its own slot about it. (Keeping
+    // slots about an inertial virtual chief, a propagated orbit, was tried: its absolute navigation — GNSS
+    // with a 2 m common error — held the formation to 100–120 m only, at 3 × the Δv.) The guidance then
+    // carries virtual_chief and, as its reference mean elements, the lost chief's from its last absolute
+    // estimate.
+    const auto reexpress_slots = [&](std::uint32_t new_chief, std::optional<std::uint32_t> lost_chief) {
+      const auto at = guidance_in_force.find(new_chief);
+      if (at == guidance_in_force.end()) return 0;
+      const double t_e = static_cast<double>(k + 1) * s.dt_s;
+      const auto phasor = [&](const ffsim::FormationGuidance& g) {
+        return std::polar(g.rho_m(), g.alpha0_rad() + g.alpha_dot_radps() * (t_e - g.ref_t()));
+      };
+      const ffsim::FormationGuidance c = at->second;  // the new chief's slot about the reference
+      std::optional<astro::formation::ReferenceOrbit> ref;
+      if (lost_chief) {
+        const auto* tm = snap.find(*lost_chief);
+        if (tm && tm->nav && tm->nav->abs_valid) {
+          if (auto r = astro::formation::reference_from_state(tm->nav->abs_eci, tm->nav->t_s, s.earth()))
+            ref = *r;
+        }
+      }
+      int slots = 0;
+      for (auto& [id, g] : guidance_in_force) {
+        if (lost_chief && id == *lost_chief) continue;
+        const std::complex<double> z = phasor(g) - phasor(c);
+        const double rho = id == new_chief ? 0.0 : std::abs(z);
+        const double alpha_e = rho > 0.0 ? std::arg(z) : 0.0;
+        g.rho_m(rho);
+        g.rho_cross_m(rho);
+        g.along_track_m(id == new_chief ? 0.0 : g.along_track_m() - c.along_track_m());
+        g.version(g.version() + 1);
+        g.effective_step(k + 1);
+        if (lost_chief) g.virtual_chief(true);
+        if (ref) {
+          g.ref_t(ref->t_epoch_s);
+          g.ref_a_m(ref->mean.a_m);
+          g.ref_e(ref->mean.e);
+          g.ref_i_rad(ref->mean.i_rad);
+          g.ref_raan_rad(ref->mean.raan_rad);
+          g.ref_argp_rad(ref->mean.argp_rad);
+          g.ref_mean_anomaly_rad(ref->mean.mean_anomaly_rad);
+        }
+        g.alpha0_rad(alpha_e - g.alpha_dot_radps() * (t_e - g.ref_t()));  // α at t_e as computed
+        guidance_writer.write(g);
+        archive.insert(g);
+        ++slots;
+      }
+      wrote_guidance = wrote_guidance || slots > 0;
+      if (lost_chief) {
+        const std::string detail = fmt::format(
+            "virtual chief at −slot of sc {} (ρ {:.1f} m, α {:.1f}°, along-track {:.1f} m): {} slots "
+            "re-expressed "
+            "about sc {} from step {}",
+            new_chief, std::abs(phasor(c)), std::arg(phasor(c)) * 180.0 / std::numbers::pi, c.along_track_m(),
+            slots, new_chief, k + 1);
+        spdlog::info("k={} {}", k, detail);
+        archive.insert(ArchiveEvent{k, snap.t_s, "ground", "virtual_chief", detail});
+      }
+      return slots;
+    };
+
+    const std::uint32_t chief_before = snap.chief_id;
     const ChiefDecision d = decide_chief(snap, health, {ChiefTrigger::automatic, std::nullopt});
     if (d.outcome == ChiefOutcome::refuse) {
       spdlog::warn("k={} chief decision refused: {} ({})", k, d.reason, d.detail);
       archive.insert(ArchiveEvent{k, snap.t_s, "ground", "chief_refused", d.reason + ": " + d.detail});
     }
-    if (d.outcome == ChiefOutcome::change) publish_chief(d);
+    if (d.outcome == ChiefOutcome::change) {
+      publish_chief(d);
+      if (d.reason == kReasonChiefLost) reexpress_slots(d.chief_id, chief_before);
+    }
 
     std::vector<PendingCommand> todo;
     for (; scripted_done < scripted.size() && scripted[scripted_done]->step <= k; ++scripted_done)
@@ -650,6 +724,40 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
       spdlog::log(status == ffsim::REPLY_OK ? spdlog::level::info : spdlog::level::warn,
                   "k={} {} '{}' → {}: {}", k, pc.source, pc.text, kStatus[status], text);
       reply(pc, status, status == ffsim::REPLY_OK ? k + 1 : 0, text);
+    }
+
+    // Fuel balancing by chief rotation (fuel_policy.hpp): a leader–follower formation swaps the chief in
+    // place (the slots re-expressed about the new one, no Δv); a PCO/GCO's chief sits at the centre and would
+    // have to move there, so such a swap is declined with its reason (an event when the outcome changes).
+    if (fuel_method(s) == FuelMethod::chief_rotation) {
+      const bool in_place = s.formation.geometry == scenario::Geometry::along_track ||
+                            s.formation.geometry == scenario::Geometry::in_track;
+      ChiefRotationConfig rc;
+      rc.spread_threshold_kg = s.ground.chief_rotation_spread_kg;
+      const auto r = decide_chief_rotation(
+          snap, health, in_place ? SwapRelocation::re_reference : SwapRelocation::centre_chief,
+          reference_n_radps, rc);
+      std::string outcome;
+      if (r.outcome == ChiefRotationOutcome::swap) {
+        const std::uint32_t old_chief = snap.chief_id;
+        const ChiefDecision swap = decide_chief(snap, health, {ChiefTrigger::fuel_balance, r.candidate_id});
+        if (swap.outcome == ChiefOutcome::change) {
+          publish_chief(swap);
+          reexpress_slots(swap.chief_id, std::nullopt);
+          archive.insert(ArchiveEvent{k, snap.t_s, "ground", "chief_rotation",
+                                      fmt::format("sc {} → sc {}: {}", old_chief, swap.chief_id, r.detail)});
+        } else {
+          outcome = "refused: " + swap.reason;
+        }
+      } else if (r.outcome == ChiefRotationOutcome::decline) {
+        outcome = r.reason;
+      }
+      if (!outcome.empty() && outcome != last_rotation_decline) {
+        spdlog::warn("k={} chief rotation declined: {} ({})", k, outcome, r.detail);
+        archive.insert(
+            ArchiveEvent{k, snap.t_s, "ground", "chief_rotation_declined", outcome + ": " + r.detail});
+      }
+      last_rotation_decline = outcome;
     }
 
     // Keep-out: an event when a pair enters alert; its closing spacecraft is commanded to safe mode once.
@@ -732,13 +840,20 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
               if (!tm || tm->step <= x.step()) {
                 const auto& p = x.rel_pos_lvlh_m();
                 const auto& v = x.rel_vel_lvlh_mps();
-                tm = NavTm{x.step(),
-                           x.t(),
-                           x.rel_valid(),
-                           x.chief_id(),
-                           x.chief_epoch(),
-                           astro::Vec3(p[0], p[1], p[2]),
-                           astro::Vec3(v[0], v[1], v[2])};
+                const auto& ap = x.abs_pos_eci_m();
+                const auto& av = x.abs_vel_eci_mps();
+                NavTm n;
+                n.step = x.step();
+                n.t_s = x.t();
+                n.rel_valid = x.rel_valid();
+                n.chief_id = x.chief_id();
+                n.chief_epoch = x.chief_epoch();
+                n.rel_pos_lvlh_m = astro::Vec3(p[0], p[1], p[2]);
+                n.rel_vel_lvlh_mps = astro::Vec3(v[0], v[1], v[2]);
+                n.abs_valid = x.abs_valid();
+                n.abs_eci.pos_eci_m = astro::Vec3(ap[0], ap[1], ap[2]);
+                n.abs_eci.vel_eci_mps = astro::Vec3(av[0], av[1], av[2]);
+                tm = n;
               }
             } else if constexpr (std::is_same_v<T, ffsim::TruthFrame>) {
               for (const auto& one : x.spacecraft()) note(last_truth, one.sc_id(), x.step());
@@ -824,6 +939,15 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   archive.set_run_info("wall_end", utc_now());
   archive.commit();
   if (foreign > 0) spdlog::warn("foreign samples rejected count={}", foreign.load());
+  // Fast DDS 2.9 can deadlock tearing a participant down after a peer vanished (DESIGN §4, seen in the
+  // spacecraft and once in the ground): the archive is committed, so give the teardown 10 s, then exit with
+  // the code main would return.
+  std::thread([code = summary.final_step_seen ? 0 : 1] {
+    std::this_thread::sleep_for(std::chrono::seconds(10));
+    spdlog::error("DDS teardown still running after 10 s: exiting {}", code);
+    spdlog::shutdown();
+    std::_Exit(code);
+  }).detach();
   return summary;
 }
 

@@ -25,6 +25,9 @@ struct GroundNodeOptions {
   std::string scenario_text;  // for run_info
   std::string git_hash;
   bool resume = false;  // continue the archive as the next ground session (a restart after a crash)
+  // RTPS participant id: 1; a resumed ground takes another (`ffsim run`: 2 + spacecraft count), since the
+  // shared-memory port of a SIGKILLed participant can stay wedged, and a new participant on it got no data.
+  int participant_id = 1;
 };
 
 struct GroundRunSummary {

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   app.add_option("--qos", o.qos_file, "Fast DDS XML profiles over the QoS table")->check(CLI::ExistingFile);
   app.add_flag("--multi-host", o.multi_host, "allow transports off loopback");
   app.add_option("--git-hash", o.git_hash, "recorded in run_info");
+  app.add_option("--participant-id", o.participant_id, "RTPS participant id (default 1)")
+      ->check(CLI::Range(0, 119));
   app.add_flag("--resume", o.resume,
                "continue --archive as the next ground session, joining the run in flight (after a crash)");
   ffsim::cli::add_log_level_option(app, log_level);

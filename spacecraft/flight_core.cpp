@@ -127,8 +127,10 @@ std::optional<astro::Vec3> FlightCore::control(const StepInputs& in, const PeerR
       cfg_.formation.geometry == scenario::Geometry::pco) {
     return lqr_control(in, chief);
   }
+  const bool covered = cfg_.formation.geometry == scenario::Geometry::pco ||
+                       cfg_.formation.geometry == scenario::Geometry::along_track;
   if (!cfg_.control.enabled || cfg_.control.law != scenario::ControlLaw::gve || in.guidance.at_reference ||
-      cfg_.formation.geometry != scenario::Geometry::pco) {
+      !covered) {
     return std::nullopt;  // the chief, or a slot the two-impulse law does not cover here
   }
   // Plan only from a converged estimate: right after initialisation the relative velocity σ is ~5 cm/s, which
@@ -139,7 +141,7 @@ std::optional<astro::Vec3> FlightCore::control(const StepInputs& in, const PeerR
     const astro::StateEci deputy = astro::frames::lvlh_to_eci(chief->abs, rel_at_chief_t);
     if (auto mrs = control::mean_relative_state(chief->t_s, chief->abs, deputy, earth_)) {
       const control::PcoSlot slot{in.guidance.rho_m, in.guidance.alpha0_rad, in.guidance.alpha_dot_radps,
-                                  in.guidance.ref_t_s};
+                                  in.guidance.ref_t_s, in.guidance.along_track_m};
       // A failed plan keeps the previous one.
       if (keeper_.replan(mrs->chief, mrs->d, slot) && mode_ == Mode::reconfiguring &&
           reconfigure_until_s_ < 0.0)

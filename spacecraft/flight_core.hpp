@@ -34,6 +34,7 @@ struct Guidance {
   double alpha_dot_radps = 0.0;
   double ref_t_s = 0.0;
   bool at_reference = false;
+  double along_track_m = 0.0;  // leader–follower: the slot's along-track offset from the chief
 };
 
 struct NavOutput {

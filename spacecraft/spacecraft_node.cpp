@@ -300,13 +300,18 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     in.chief_id = frame.chief_epoch() != 0 ? chief.chief_id() : frame.chief_id();
     in.chief_epoch = frame.chief_epoch();
     if (slot) {
-      in.guidance = {slot->version(),    slot->rho_m(),
-                     slot->alpha0_rad(), slot->alpha_dot_radps(),
-                     slot->ref_t(),      slot->rho_m() == 0.0 && slot->along_track_m() == 0.0};
+      in.guidance.version = slot->version();
+      in.guidance.rho_m = slot->rho_m();
+      in.guidance.alpha0_rad = slot->alpha0_rad();
+      in.guidance.alpha_dot_radps = slot->alpha_dot_radps();
+      in.guidance.ref_t_s = slot->ref_t();
+      in.guidance.at_reference = slot->rho_m() == 0.0 && slot->along_track_m() == 0.0;
+      in.guidance.along_track_m = slot->along_track_m();
     } else {
       in.guidance.at_reference = cfg.slot.at_reference;
       in.guidance.rho_m = cfg.slot.rho_m;
       in.guidance.alpha0_rad = cfg.slot.alpha0_rad;
+      in.guidance.along_track_m = cfg.slot.along_track_m;
     }
     // Commands: answer the new ones, apply those effective now (the last one's mode wins), in cmd_id order.
     std::vector<ffsim::Command> effective;

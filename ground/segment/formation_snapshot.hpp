@@ -59,6 +59,8 @@ struct NavTm {
   std::uint32_t chief_epoch = 0;
   astro::Vec3 rel_pos_lvlh_m = astro::Vec3::Zero();    // relative to the chief, chief's LVLH (x radial,
   astro::Vec3 rel_vel_lvlh_mps = astro::Vec3::Zero();  // y along-track, z orbit normal)
+  bool abs_valid = false;                              // NavState.abs_valid
+  astro::StateEci abs_eci;                             // its absolute estimate at t_s (NavState.abs_*)
 };
 
 struct SpacecraftTelemetry {

@@ -304,8 +304,12 @@ int run(const RunOptions& o) {
       Child& ground = children.front();
       ground_failures.push_back(WIFEXITED(ground.status) ? WEXITSTATUS(ground.status)
                                                          : 128 + WTERMSIG(ground.status));
+      // A fresh participant id: the dead ground's shared-memory port can stay wedged (seen: the resumed
+      // ground on id 1 matched but received no data). 2 + N is the first id no member holds (tools: 100…119).
       auto a = ground_args;
-      a.push_back("--resume");
+      const int resumed_id = 2 + static_cast<int>(s.spacecraft.size());
+      a.insert(a.end(),
+               {"--resume", "--participant-id", std::to_string(resumed_id < 100 ? resumed_id : 119)});
       ground = spawn("ground", argv_of("ffsim-ground", a), false);
       ++ground_restarts;
       run_json["pids"]["ground"] = ground.pid;

@@ -48,26 +48,30 @@ std::map<Key, astro::StateEci> load_truth(const ground::Archive& a) {
 
 struct GuidanceRow {
   std::int64_t effective_step = 0;
-  double rho_m = 0.0, alpha0_rad = 0.0, alpha_dot_radps = 0.0, ref_t_s = 0.0;
+  double rho_m = 0.0, alpha0_rad = 0.0, alpha_dot_radps = 0.0, ref_t_s = 0.0, along_track_m = 0.0;
 };
 
 // The guidance versions for one spacecraft, by effective step.
 std::vector<GuidanceRow> load_guidance(const ground::Archive& a, std::uint32_t sc_id) {
   std::vector<GuidanceRow> out;
-  const auto q = a.query(fmt::format("SELECT effective_step, rho_m, alpha0_rad, alpha_dot_radps, ref_t "
-                                     "FROM guidance WHERE sc_id = {} ORDER BY version",
-                                     sc_id),
-                         0);
-  for (const auto& r : q.rows) out.push_back({std::stoll(r[0]), num(r[1]), num(r[2]), num(r[3]), num(r[4])});
+  const auto q =
+      a.query(fmt::format("SELECT effective_step, rho_m, alpha0_rad, alpha_dot_radps, ref_t, along_track_m "
+                          "FROM guidance WHERE sc_id = {} ORDER BY version",
+                          sc_id),
+              0);
+  for (const auto& r : q.rows)
+    out.push_back({std::stoll(r[0]), num(r[1]), num(r[2]), num(r[3]), num(r[4]), num(r[5])});
   return out;
 }
 
-// ρ_ref(t) of a slot about the chief (LVLH position), or nothing for a geometry without a closed form here.
-// A PCO/GCO phase advances at the guidance's α̇ (formation rotation, book 8.8 / 10.5).
+// ρ_ref(t) of a slot about the chief in force (LVLH position), or nothing for a geometry without a closed
+// form here. A PCO/GCO phase advances at the guidance's α̇ (formation rotation, book 8.8 / 10.5); the guidance
+// in force wins over the scenario's slot (a new chief re-expresses every slot about itself).
 std::optional<astro::Vec3> reference_position(const scenario::Scenario& s,
                                               const scenario::SpacecraftConfig& sc, const GuidanceRow* g,
                                               double n_radps, double t_s) {
-  if (sc.slot.at_reference) return astro::Vec3::Zero();
+  if (g && g->rho_m == 0.0 && g->along_track_m == 0.0) return astro::Vec3::Zero();
+  if (!g && sc.slot.at_reference) return astro::Vec3::Zero();
   const double rho = g && g->rho_m > 0 ? g->rho_m : sc.slot.rho_m;
   const double alpha = g ? g->alpha0_rad + g->alpha_dot_radps * (t_s - g->ref_t_s) : sc.slot.alpha0_rad;
   switch (s.formation.geometry) {
@@ -78,7 +82,7 @@ std::optional<astro::Vec3> reference_position(const scenario::Scenario& s,
       return astro::relative::cw_closed_form(astro::formation::gco_lvlh(rho, alpha, n_radps), n_radps, t_s)
           .head<3>();
     case scenario::Geometry::along_track:
-      return astro::Vec3(0.0, sc.slot.along_track_m, 0.0);
+      return astro::Vec3(0.0, g ? g->along_track_m : sc.slot.along_track_m, 0.0);
     default:
       return std::nullopt;
   }

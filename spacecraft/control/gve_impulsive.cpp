@@ -47,6 +47,7 @@ Result<DifferentialElements> pco_reference(const PcoSlot& slot, double t_s, doub
   auto d = astro::formation::pco_elements(slot.rho_m, slot.alpha_at(t_s), a0, i0);  // (10.41a)–(10.41e)
   if (!d) return d;
   d->da_m = astro::formation::no_drift_delta_a_circular(a0, i0, d->di_rad, earth);  // (8.15) → (7.140)
+  d->dlambda_rad += slot.along_track_m / a0;  // a leader–follower offset: same orbit, shifted in λ
   return d;
 }
 

@@ -29,12 +29,14 @@ namespace ffsim::fsw::control {
 
 using astro::formation::DifferentialElements;
 
-// A deputy's slot (FormationGuidance): PCO radius and phase α(t) = alpha0 + alpha_dot (t − t_epoch) (10.42).
+// A deputy's slot (FormationGuidance): PCO radius and phase α(t) = alpha0 + alpha_dot (t − t_epoch) (10.42),
+// plus an along-track offset (a leader–follower slot: ρ = 0, δλ = along_track / a0; + ahead of the chief).
 struct PcoSlot {
   double rho_m = 0.0;
   double alpha0_rad = 0.0;
   double alpha_dot_radps = 0.0;  // §10.5 convention (phase θ + α; ω̇ not absorbed)
   double t_epoch_s = 0.0;
+  double along_track_m = 0.0;
   double alpha_at(double t_s) const { return alpha0_rad + alpha_dot_radps * (t_s - t_epoch_s); }
 };
 

@@ -13,3 +13,5 @@ add_dependencies(spoof_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)
 ffsim_add_dds_test(console_live_test SOURCES console_live_test.cpp
   DEPS ffsim_archive ffsim_ground_policy nlohmann_json::nlohmann_json TIMEOUT 600)
 add_dependencies(console_live_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)
+# The CPU-heavy end-to-end runs take turns (a starved ground lags its decision barrier past the member timeout).
+set_tests_properties(run_test PROPERTIES RESOURCE_LOCK ffsim_full_speed_runs)

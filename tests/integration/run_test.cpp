@@ -532,3 +532,54 @@ TEST(Run, KilledGroundRestartsAndTheArchiveLosesNothing) {
   EXPECT_GT(count(a, "SELECT COUNT(*) FROM step_status WHERE ground_present = 0"), 0);
   EXPECT_EQ(count(a, "SELECT ground_present FROM step_status WHERE step = " + std::to_string(kSteps - 1)), 1);
 }
+
+// After a chief loss the formation keeps its shape about a virtual chief where the lost chief was (issue 6,
+// Done when; DESIGN §5): the ground re-expresses every slot about the new chief (a PCO slot minus the new
+// chief's is a PCO slot: 2ρ sin(Δα/2) = 866.0 m for 500 m slots 120° apart), the new chief keeps its own slot
+// (it is the reference now and does not maneuver), and over the two orbits after the loss every deputy stays
+// within 50 m of its slot (three orbits in all, the chief SIGKILLed at step 300).
+TEST(Run, AfterAChiefLossTheFormationKeepsItsSlotsAboutTheVirtualChief) {
+  Tmp tmp;
+  const auto scenario = demo_with_events(tmp.dir, "  - {step: 300, kind: kill_spacecraft, sc_id: 1}\n");
+  const auto archive = tmp.dir / "v.db";
+  const auto r = run_ffsim("run " + scenario.string() + " --set duration_orbits=3 --runs-dir " +
+                               (tmp.dir / "runs").string() + " --archive " + archive.string(),
+                           tmp.dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  Archive a(archive.string(), {Archive::Mode::read_only});
+  const auto asg =
+      a.query("SELECT chief_id, decided_step, effective_step FROM chief_assignment WHERE epoch = 2", 1);
+  ASSERT_EQ(asg.rows.size(), 1u);
+  const std::string new_chief = asg.rows[0][0], decided = asg.rows[0][1], effective = asg.rows[0][2];
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM event WHERE kind = 'virtual_chief' AND step = " + decided), 1);
+  const auto g = a.query(
+      "SELECT sc_id, rho_m, virtual_chief, effective_step FROM guidance WHERE version = 2 ORDER BY sc_id", 0);
+  ASSERT_EQ(g.rows.size(), 3u) << "every survivor gets its slot about the virtual chief";
+  for (const auto& row : g.rows) {
+    EXPECT_EQ(row[2], "1");
+    EXPECT_EQ(row[3], effective);
+    if (row[0] == new_chief) {
+      EXPECT_EQ(std::stod(row[1]), 0.0) << "the new chief sits at the reference";
+    } else {
+      EXPECT_NEAR(std::stod(row[1]), 2 * 500.0 * std::sin(M_PI / 3), 1e-6) << "sc " << row[0];
+    }
+  }
+  EXPECT_EQ(
+      count(a, "SELECT COUNT(*) FROM maneuver WHERE sc_id = " + new_chief + " AND step >= " + effective), 0);
+  const auto out = run_ffsim("analyze --json " + archive.string(), tmp.dir);
+  ASSERT_EQ(out.exit_code, 0) << out.output;
+  const auto start = out.output.find('[');
+  ASSERT_NE(start, std::string::npos) << out.output;
+  const std::string json = out.output.substr(start);
+  int deputies = 0;
+  for (const auto& id : {"2", "3", "4"}) {
+    if (id == new_chief) continue;
+    const std::regex max_err(std::string("\"sc_id\":") + id +
+                             "[^}]*\"formation_error_max_after_first_orbit_m\":([-0-9.eE+]+)");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(json, m, max_err)) << json;
+    EXPECT_LE(std::stod(m[1]), 50.0) << "sc " << id << " about the virtual chief";
+    ++deputies;
+  }
+  EXPECT_EQ(deputies, 2);
+}

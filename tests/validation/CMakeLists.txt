@@ -5,3 +5,9 @@ set_tests_properties(validation_ffsim_validate_all PROPERTIES LABELS validation 
 ffsim_add_dds_test(nav_accuracy_test SOURCES nav_accuracy_test.cpp DEPS nlohmann_json::nlohmann_json
   LABEL validation TIMEOUT 900)
 add_dependencies(nav_accuracy_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)
+set_tests_properties(nav_accuracy_test PROPERTIES RESOURCE_LOCK ffsim_full_speed_runs)
+# Fuel balancing by chief rotation: scenarios/leader-follower.yaml with and without, and the decline on a PCO.
+ffsim_add_dds_test(fuel_balancing_test SOURCES fuel_balancing_test.cpp DEPS nlohmann_json::nlohmann_json
+  LABEL validation TIMEOUT 900)
+add_dependencies(fuel_balancing_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)
+set_tests_properties(fuel_balancing_test PROPERTIES RESOURCE_LOCK ffsim_full_speed_runs)

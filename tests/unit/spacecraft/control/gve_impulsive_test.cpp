@@ -246,3 +246,23 @@ TEST(GveImpulsive, MinimumImpulseBitCarryOver) {
 
 }  // namespace
 }  // namespace ffsim::fsw::control
+
+namespace ffsim::fsw::control {
+namespace {
+// A leader–follower slot (ρ = 0, along-track offset y): the target is the chief's own orbit shifted in the
+// mean argument of latitude by y / a0 (same a, i, q, Ω: no differential J2 drift, (8.15) gives δa = 0 at δi =
+// 0). Exact: a division.
+TEST(GveImpulsive, AlongTrackSlotTargetsAShiftInLambdaOnly) {
+  const double a0 = 6878137.0, i0 = 97.4 * std::numbers::pi / 180.0;
+  PcoSlot slot{0.0, 0.0, 0.0, 0.0, -400.0};
+  const auto d = pco_reference(slot, 1234.0, a0, i0, astro::kEgm96);
+  ASSERT_TRUE(d) << d.error().message;
+  EXPECT_EQ(d->dlambda_rad, -400.0 / a0);
+  EXPECT_EQ(d->da_m, 0.0);
+  EXPECT_EQ(d->di_rad, 0.0);
+  EXPECT_EQ(d->draan_rad, 0.0);
+  EXPECT_EQ(d->dq1, 0.0);
+  EXPECT_EQ(d->dq2, 0.0);
+}
+}  // namespace
+}  // namespace ffsim::fsw::control
