@@ -65,6 +65,18 @@ inline Outcome run_ffsim(const std::string& args, const std::filesystem::path& d
   return o;
 }
 
+// A shell command's standard output (popen), its exit code in `code` (-1 when it did not exit).
+inline std::string shell(const std::string& cmd, int& code) {
+  std::string out;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = ::pclose(p);
+  code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
 // `<build>/bin/ffsim ARGS` started in the background (output in LOG); stopped with SIGTERM and reaped when
 // destroyed if it still runs, so a failing test leaves no process behind.
 class BackgroundFfsim {

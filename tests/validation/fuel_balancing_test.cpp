@@ -25,16 +25,7 @@ namespace {
 const std::string kSource = ffsim::test::source_dir();
 const std::string kBinary = ffsim::test::binary_dir();
 
-std::string sh(const std::string& cmd, int& code) {
-  std::string out;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = ::pclose(p);
-  code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
+using ffsim::test::shell;
 
 struct DvFigures {
   double total_mps = 0.0, spread_mps = 0.0, max_formation_error_m = 0.0;
@@ -44,11 +35,11 @@ DvFigures run_leader_follower(const fs::path& tmp, const std::string& name, cons
   const auto archive = tmp / (name + ".db");
   int code = -1;
   const auto log =
-      sh(kBinary + "/bin/ffsim run " + kSource + "/scenarios/leader-follower.yaml " + sets + " --runs-dir " +
-             (tmp / "runs").string() + " --archive " + archive.string() + " 2>&1",
-         code);
+      shell(kBinary + "/bin/ffsim run " + kSource + "/scenarios/leader-follower.yaml " + sets +
+                " --runs-dir " + (tmp / "runs").string() + " --archive " + archive.string() + " 2>&1",
+            code);
   EXPECT_EQ(code, 0) << log;
-  const auto out = sh(kBinary + "/bin/ffsim analyze --json " + archive.string(), code);
+  const auto out = shell(kBinary + "/bin/ffsim analyze --json " + archive.string(), code);
   EXPECT_EQ(code, 0) << out;
   DvFigures f;
   double lo = 1e9, hi = 0.0;
@@ -82,9 +73,9 @@ TEST(FuelBalancing, ChiefRotationEvensTheLeaderFollowersFuel) {
   EXPECT_LE(rotating.max_formation_error_m, 50.0) << "the slots are kept through the swaps";
   int code = -1;
   const auto swaps =
-      sh(kBinary + "/bin/ffsim console archive query --file " + (tmp.path() / "rotating.db").string() +
-             " \"SELECT COUNT(*) FROM chief_assignment WHERE reason = 'fuel balance'\"",
-         code);
+      shell(kBinary + "/bin/ffsim console archive query --file " + (tmp.path() / "rotating.db").string() +
+                " \"SELECT COUNT(*) FROM chief_assignment WHERE reason = 'fuel balance'\"",
+            code);
   EXPECT_EQ(code, 0) << swaps;
   EXPECT_EQ(swaps.find("\n0\n"), std::string::npos) << "at least one swap\n" << swaps;
 }
@@ -94,21 +85,21 @@ TEST(FuelBalancing, ChiefRotationOnAPcoIsDeclinedWithItsReason) {
   const auto archive = tmp.path() / "pco.db";
   int code = -1;
   const auto log =
-      sh(kBinary + "/bin/ffsim run " + kSource +
-             "/scenarios/demo.yaml --set duration_orbits=2 --set ground.fuel_balancing=chief_rotation "
-             "--set ground.chief_rotation_spread_kg=0.0001 --runs-dir " +
-             (tmp.path() / "runs").string() + " --archive " + archive.string() + " 2>&1",
-         code);
+      shell(kBinary + "/bin/ffsim run " + kSource +
+                "/scenarios/demo.yaml --set duration_orbits=2 --set ground.fuel_balancing=chief_rotation "
+                "--set ground.chief_rotation_spread_kg=0.0001 --runs-dir " +
+                (tmp.path() / "runs").string() + " --archive " + archive.string() + " 2>&1",
+            code);
   ASSERT_EQ(code, 0) << log;
-  const auto q = sh(kBinary + "/bin/ffsim console archive query --json --file " + archive.string() +
-                        " \"SELECT detail FROM event WHERE kind = 'chief_rotation_declined'\"",
-                    code);
+  const auto q = shell(kBinary + "/bin/ffsim console archive query --json --file " + archive.string() +
+                           " \"SELECT detail FROM event WHERE kind = 'chief_rotation_declined'\"",
+                       code);
   ASSERT_EQ(code, 0) << q;
   const auto rows = nlohmann::json::parse(q)["rows"];
   ASSERT_EQ(rows.size(), 1u) << "one event for the decline (not one per decision step)\n" << q;
   EXPECT_EQ(rows[0][0].get<std::string>().rfind("swap cost exceeds budget", 0), 0u) << q;
-  const auto chiefs = sh(kBinary + "/bin/ffsim console archive query --json --file " + archive.string() +
-                             " \"SELECT COUNT(*) FROM chief_assignment\"",
-                         code);
+  const auto chiefs = shell(kBinary + "/bin/ffsim console archive query --json --file " + archive.string() +
+                                " \"SELECT COUNT(*) FROM chief_assignment\"",
+                            code);
   EXPECT_NE(chiefs.find("[[1]]"), std::string::npos) << "the chief stays\n" << chiefs;
 }

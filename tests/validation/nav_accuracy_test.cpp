@@ -36,16 +36,7 @@ struct Tmp {
   const fs::path& dir = temp.path();
 };
 
-std::string sh(const std::string& cmd, int& code) {
-  std::string out;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = ::pclose(p);
-  code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
+using ffsim::test::shell;
 
 struct Figures {
   double los_rms_m = 0, pos_rms_m = 0, nees_in_band = 0, nees_mean = 0;
@@ -57,13 +48,12 @@ Figures run_config(const fs::path& tmp, const std::string& name, const std::stri
   for (int seed = 1; seed <= 5; ++seed) {
     const auto archive = tmp / (name + "-" + std::to_string(seed) + ".db");
     int code = -1;
-    const auto log =
-        sh(kBinary + "/bin/ffsim run " + kSource + "/scenarios/demo.yaml --set seed=" + std::to_string(seed) +
-               " " + sets + " --runs-dir " + (tmp / "runs").string() + " --archive " + archive.string() +
-               " 2>&1",
-           code);
+    const auto log = shell(kBinary + "/bin/ffsim run " + kSource + "/scenarios/demo.yaml --set seed=" +
+                               std::to_string(seed) + " " + sets + " --runs-dir " + (tmp / "runs").string() +
+                               " --archive " + archive.string() + " 2>&1",
+                           code);
     EXPECT_EQ(code, 0) << log;
-    const auto out = sh(kBinary + "/bin/ffsim analyze --json " + archive.string(), code);
+    const auto out = shell(kBinary + "/bin/ffsim analyze --json " + archive.string(), code);
     EXPECT_EQ(code, 0) << out;
     for (const auto& sc : nlohmann::json::parse(out)) {
       if (!sc.contains("nav")) continue;
@@ -112,12 +102,12 @@ namespace {
 nlohmann::json five_orbits(const fs::path& tmp, const std::string& name, const std::string& sets) {
   const auto archive = tmp / (name + ".db");
   int code = -1;
-  const auto log = sh(kBinary + "/bin/ffsim run " + kSource + "/scenarios/demo.yaml --set dt_s=10 --set " +
-                          "duration_orbits=5 " + sets + " --runs-dir " + (tmp / "runs").string() +
-                          " --archive " + archive.string() + " 2>&1",
-                      code);
+  const auto log = shell(kBinary + "/bin/ffsim run " + kSource + "/scenarios/demo.yaml --set dt_s=10 --set " +
+                             "duration_orbits=5 " + sets + " --runs-dir " + (tmp / "runs").string() +
+                             " --archive " + archive.string() + " 2>&1",
+                         code);
   EXPECT_EQ(code, 0) << log;
-  const auto out = sh(kBinary + "/bin/ffsim analyze --json " + archive.string(), code);
+  const auto out = shell(kBinary + "/bin/ffsim analyze --json " + archive.string(), code);
   EXPECT_EQ(code, 0) << out;
   return nlohmann::json::parse(out);
 }
@@ -177,9 +167,9 @@ TEST(FormationKeeping, FiveOrbitsGveAndLqr) {
   const double alpha_dot = -(16.0 / 17.0) * 0.75 * jn * n * std::pow(std::sin(inc), 2) - argp_dot / 17.0;
   int code = -1;
   const auto q =
-      sh(kBinary + "/bin/ffsim console archive query --json --file " + (tmp.dir / "rot.db").string() +
-             " \"SELECT DISTINCT alpha_dot_radps FROM guidance WHERE rho_m > 0\"",
-         code);
+      shell(kBinary + "/bin/ffsim console archive query --json --file " + (tmp.dir / "rot.db").string() +
+                " \"SELECT DISTINCT alpha_dot_radps FROM guidance WHERE rho_m > 0\"",
+            code);
   ASSERT_EQ(code, 0) << q;
   const auto rows = nlohmann::json::parse(q)["rows"];
   ASSERT_EQ(rows.size(), 1u) << q;
