@@ -5,7 +5,7 @@ ffsim_add_library(ffsim_archive
 # The ground policies: pure, no DDS and no I/O (DESIGN §2, §5); only astro and Eigen.
 ffsim_add_library(ffsim_ground_policy
   SOURCES segment/formation_snapshot.cpp segment/health.cpp segment/chief_policy.cpp segment/fuel_policy.cpp
-          segment/operator_command.cpp
+          segment/operator_command.cpp segment/slots.cpp
           segment/keep_out.cpp
   DEPS ffsim_astro Eigen3::Eigen)
 ffsim_add_library(ffsim_ground_node SOURCES ground_node.cpp DEPS ffsim_archive ffsim_ground_policy ffsim_scenario ffsim_bus)

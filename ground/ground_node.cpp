@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <complex>
 #include <condition_variable>
 #include <cstdlib>
 #include <ctime>
@@ -28,6 +27,7 @@
 #include "ground/segment/health.hpp"
 #include "ground/segment/keep_out.hpp"
 #include "ground/segment/operator_command.hpp"
+#include "ground/segment/slots.hpp"
 #include "services/bus/endpoint.hpp"
 #include "services/bus/ready.hpp"
 #include "services/bus/recorder.hpp"
@@ -106,6 +106,18 @@ std::uint8_t command_kind(SpacecraftMode mode) {
     default:
       return ffsim::CMD_MODE_KEEP;
   }
+}
+
+Slot slot_of(const ffsim::FormationGuidance& g) {
+  return {g.rho_m(), g.along_track_m(), g.alpha0_rad(), g.alpha_dot_radps(), g.ref_t()};
+}
+void put_slot(ffsim::FormationGuidance& g, const Slot& slot) {
+  g.rho_m(slot.rho_m);
+  g.rho_cross_m(slot.rho_m);
+  g.along_track_m(slot.along_track_m);
+  g.alpha0_rad(slot.alpha0_rad);
+  g.alpha_dot_radps(slot.alpha_dot_radps);
+  g.ref_t(slot.ref_t_s);
 }
 
 std::string utc_now() {
@@ -585,18 +597,14 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
       int changed = 0;
       for (auto& [id, g] : guidance_in_force) {
         if (g.rho_m() == 0.0) continue;  // at the reference (the chief): no slot
-        const double rate = alpha_dot.value_or(g.alpha_dot_radps());
-        double alpha_e = g.alpha0_rad() + g.alpha_dot_radps() * (t_e - g.ref_t());
+        std::optional<double> phase;
         for (const auto& p : f.phases)
-          if (p.sc_id == id) alpha_e = p.alpha_deg * std::numbers::pi / 180.0;
+          if (p.sc_id == id) phase = p.alpha_deg * std::numbers::pi / 180.0;
+        Slot slot = with_phase(slot_of(g), t_e, alpha_dot.value_or(g.alpha_dot_radps()), phase);
+        if (f.rho_m) slot.rho_m = *f.rho_m;
+        put_slot(g, slot);
         g.version(g.version() + 1);
         g.effective_step(k + 1);
-        if (f.rho_m) {
-          g.rho_m(*f.rho_m);
-          g.rho_cross_m(*f.rho_m);
-        }
-        g.alpha_dot_radps(rate);
-        g.alpha0_rad(alpha_e - rate * (t_e - g.ref_t()));
         guidance_writer.write(g);
         archive.insert(g);
         ++changed;
@@ -630,10 +638,9 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
       return set_formation(std::get<FormationSetCommand>(*parsed));
     };
 
-    // A new chief: every slot is re-expressed about it, so the formation keeps its shape. A PCO/GCO slot is
-    // linear in its phasor ρ·e^{iα} (book 6.69–6.74, the no-drift δa of 8.15 too), so slot_i − slot_new is
-    // again a PCO/GCO slot at the same α̇; an along-track slot is an offset. The new chief sits at the
-    // reference (no chief maneuvers), the old one, if alive, takes −slot_new.
+    // A new chief: every slot is re-expressed about it (slots.hpp: slot_i − slot_new), so the formation keeps
+    // its shape. The new chief sits at the reference (no chief maneuvers), the old one, if alive, takes
+    // −slot_new.
     // After a chief loss this is the virtual chief (DESIGN §5): the formation reference stays where the lost
     // chief was, at −slot_new from the new chief, and the new chief keeps its own slot about it. (Keeping
     // slots about an inertial virtual chief, a propagated orbit, was tried: its absolute navigation — GNSS
@@ -644,10 +651,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
       const auto at = guidance_in_force.find(new_chief);
       if (at == guidance_in_force.end()) return 0;
       const double t_e = static_cast<double>(k + 1) * s.dt_s;
-      const auto phasor = [&](const ffsim::FormationGuidance& g) {
-        return std::polar(g.rho_m(), g.alpha0_rad() + g.alpha_dot_radps() * (t_e - g.ref_t()));
-      };
-      const ffsim::FormationGuidance c = at->second;  // the new chief's slot about the reference
+      const Slot centre = slot_of(at->second);  // the new chief's slot about the reference
       std::optional<astro::formation::ReferenceOrbit> ref;
       if (lost_chief) {
         const auto* tm = snap.find(*lost_chief);
@@ -659,17 +663,13 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
       int slots = 0;
       for (auto& [id, g] : guidance_in_force) {
         if (lost_chief && id == *lost_chief) continue;
-        const std::complex<double> z = phasor(g) - phasor(c);
-        const double rho = id == new_chief ? 0.0 : std::abs(z);
-        const double alpha_e = rho > 0.0 ? std::arg(z) : 0.0;
-        g.rho_m(rho);
-        g.rho_cross_m(rho);
-        g.along_track_m(id == new_chief ? 0.0 : g.along_track_m() - c.along_track_m());
+        Slot slot = slot_about(slot_of(g), centre, t_e);
+        if (ref) slot = re_epoched(slot, ref->t_epoch_s);
+        put_slot(g, slot);
         g.version(g.version() + 1);
         g.effective_step(k + 1);
         if (lost_chief) g.virtual_chief(true);
         if (ref) {
-          g.ref_t(ref->t_epoch_s);
           g.ref_a_m(ref->mean.a_m);
           g.ref_e(ref->mean.e);
           g.ref_i_rad(ref->mean.i_rad);
@@ -677,7 +677,6 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
           g.ref_argp_rad(ref->mean.argp_rad);
           g.ref_mean_anomaly_rad(ref->mean.mean_anomaly_rad);
         }
-        g.alpha0_rad(alpha_e - g.alpha_dot_radps() * (t_e - g.ref_t()));  // α at t_e as computed
         guidance_writer.write(g);
         archive.insert(g);
         ++slots;
@@ -688,7 +687,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
             "virtual chief at −slot of sc {} (ρ {:.1f} m, α {:.1f}°, along-track {:.1f} m): {} slots "
             "re-expressed "
             "about sc {} from step {}",
-            new_chief, std::abs(phasor(c)), std::arg(phasor(c)) * 180.0 / std::numbers::pi, c.along_track_m(),
+            new_chief, centre.rho_m, centre.alpha_at(t_e) * 180.0 / std::numbers::pi, centre.along_track_m,
             slots, new_chief, k + 1);
         spdlog::info("k={} {}", k, detail);
         archive.insert(ArchiveEvent{k, snap.t_s, "ground", "virtual_chief", detail});
