@@ -168,13 +168,10 @@ ffsim::FormationGuidance initial_guidance(const scenario::Scenario& s, const sce
       g.geometry(ffsim::GEOMETRY_PCO);
       break;
   }
-  g.rho_m(sc.slot.at_reference ? 0.0 : sc.slot.rho_m);
-  g.rho_cross_m(sc.slot.at_reference ? 0.0 : sc.slot.rho_m);
-  g.along_track_m(sc.slot.along_track_m);
-  g.alpha0_rad(sc.slot.alpha0_rad);
-  g.alpha_dot_radps(sc.slot.at_reference ? 0.0 : alpha_dot_radps);
+  const bool slotted = !sc.slot.at_reference;
+  put_slot(g, {slotted ? sc.slot.rho_m : 0.0, sc.slot.along_track_m, sc.slot.alpha0_rad,
+               slotted ? alpha_dot_radps : 0.0, 0.0});
   g.virtual_chief(false);
-  g.ref_t(0.0);
   const auto& m = s.chief.mean;
   g.ref_a_m(m.a_m);
   g.ref_e(m.e);
