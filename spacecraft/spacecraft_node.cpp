@@ -13,8 +13,8 @@
 #include <spdlog/spdlog.h>
 
 #include "services/bus/endpoint.hpp"
+#include "services/bus/playback.hpp"
 #include "services/bus/ready.hpp"
-#include "services/bus/recorder.hpp"
 #include "services/bus/step_buffer.hpp"
 #include "spacecraft/flight_core.hpp"
 
@@ -162,52 +162,15 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
                                                  : "completed",
                  reason);
   };
-  // The ground's watermark of our telemetry and its session (DESIGN §6): what we keep past it we replay to a
-  // ground of a new session (a restart), on the playback topics.
-  std::atomic<std::uint64_t> committed{bus::kNothingCommitted};
-  std::atomic<std::uint32_t> ground_session{0};
-  bus::Reader<ffsim::ArchiveWatermark> watermark_reader(
-      participant, bus::topic::watermark,
-      [&](const ffsim::ArchiveWatermark& w, const bus::SampleOrigin& origin) {
-        if (!bus::spoken_by(origin, "ground", 0) || w.sc_id() != self) return;
-        committed = w.committed_step();
-        if (w.ground_session() > ground_session) ground_session = w.ground_session();
-      });
-  bus::Writer<ffsim::Housekeeping> playback_hk(participant, bus::topic::playback_housekeeping);
-  bus::Writer<ffsim::NavState> playback_nav(participant, bus::topic::playback_nav);
-  bus::Writer<ffsim::ManeuverReport> playback_maneuver(participant, bus::topic::playback_maneuver);
-  bus::Recorder<ffsim::Housekeeping> kept_hk(cfg.recorder_max_steps);
-  bus::Recorder<ffsim::NavState> kept_nav(cfg.recorder_max_steps);
-  bus::Recorder<ffsim::ManeuverReport> kept_maneuver(cfg.recorder_max_steps);
-  std::uint32_t replayed_session = 1;  // the first ground needs no replay
-  // Between steps: trim to the watermark; replay to a new session in chunks, each once the one before is
-  // acknowledged (KEEP_LAST 256 playback writers: recorder.hpp).
-  const auto record_and_replay = [&] {
-    const std::uint64_t c = committed.load();
-    if (c != bus::kNothingCommitted) {
-      kept_hk.committed(c);
-      kept_nav.committed(c);
-      // A ManeuverReport is not part of the watermark (housekeeping and nav are): kept a period longer.
-      kept_maneuver.committed(c > cfg.recorder_max_steps / 4 ? c - cfg.recorder_max_steps / 4 : 0);
-    }
-    if (ground_session > replayed_session && playback_hk.matched() > 0 && playback_nav.matched() > 0 &&
-        playback_maneuver.matched() > 0) {
-      replayed_session = ground_session;
-      spdlog::info("replaying {} housekeeping, {} nav, {} maneuver samples to ground session {}",
-                   kept_hk.size(), kept_nav.size(), kept_maneuver.size(), replayed_session);
-      kept_hk.start_replay();
-      kept_nav.start_replay();
-      kept_maneuver.start_replay();
-    }
-    constexpr std::size_t kChunk = 64;
-    const auto none_pending = std::chrono::milliseconds(0);
-    if (kept_hk.replaying() && playback_hk.wait_for_acknowledgments(none_pending))
-      kept_hk.replay_some(kChunk, [&](const auto& x) { playback_hk.write(x); });
-    if (kept_nav.replaying() && playback_nav.wait_for_acknowledgments(none_pending))
-      kept_nav.replay_some(kChunk, [&](const auto& x) { playback_nav.write(x); });
-    if (kept_maneuver.replaying() && playback_maneuver.wait_for_acknowledgments(none_pending))
-      kept_maneuver.replay_some(kChunk, [&](const auto& x) { playback_maneuver.write(x); });
-  };
+  // What we keep past the ground's watermark of our telemetry, replayed to a ground of a new session (DESIGN
+  // §6, services/bus/playback.hpp). A ManeuverReport is not part of the watermark: kept a quarter longer.
+  bus::PlaybackSource playback(participant, self);
+  bus::PlaybackChannel<ffsim::Housekeeping> playback_hk(participant, bus::topic::playback_housekeeping,
+                                                        cfg.recorder_max_steps);
+  bus::PlaybackChannel<ffsim::NavState> playback_nav(participant, bus::topic::playback_nav,
+                                                     cfg.recorder_max_steps);
+  bus::PlaybackChannel<ffsim::ManeuverReport> playback_maneuver(
+      participant, bus::topic::playback_maneuver, cfg.recorder_max_steps, cfg.recorder_max_steps / 4);
   bus::Writer<ffsim::NavState> nav_writer(participant, bus::topic::nav,
                                           bus::EndpointOptions::for_spacecraft(self));
   bus::Writer<ffsim::Housekeeping> hk_writer(participant, bus::topic::housekeeping);
@@ -387,7 +350,7 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     put_cov(ns.rel_cov(), out->nav.rel_cov);
     ns.range_bias_m(out->nav.range_bias_m);
     nav_writer.write(ns);
-    kept_nav.keep(ns, k);
+    playback_nav.keep(ns, k);
     const auto& h = out->health;
     ffsim::Housekeeping hk;
     hk.sc_id(self);
@@ -408,7 +371,7 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     hk.chief_epoch(in.chief_epoch);
     hk.guidance_version(frame.guidance_version());
     hk_writer.write(hk);
-    kept_hk.keep(hk, k);
+    playback_hk.keep(hk, k);
     ffsim::Actuation act;
     act.sc_id(self);
     act.step(k);
@@ -426,12 +389,12 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
       m.fuel_used_kg(out->burn->fuel_used_kg);
       m.fuel_left_kg(out->burn->fuel_left_kg);
       maneuver_writer.write(m);
-      kept_maneuver.keep(m, k);
+      playback_maneuver.keep(m, k);
       act.kind(ffsim::ACTUATION_IMPULSE);
       put3(act.dv_lvlh_mps(), out->burn->dv_lvlh_mps);
     }
     actuation_writer.write(act);  // last: it ends our step
-    record_and_replay();
+    playback.service(playback_hk, playback_nav, playback_maneuver);
     frames.drop_before(k + 1);
     if (dropped) break;
   }
@@ -440,12 +403,7 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     return end.code = 3;
   }
   // A replay still going on when the run ends is finished first (bounded).
-  const auto replay_until = Clock::now() + member_timeout;
-  while ((kept_hk.replaying() || kept_nav.replaying() || kept_maneuver.replaying()) &&
-         Clock::now() < replay_until) {
-    record_and_replay();
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
+  playback.finish(Clock::now() + member_timeout, playback_hk, playback_nav, playback_maneuver);
   // Our last samples must be delivered before the participant goes: the world's last Actuation, the peers'
   // last NavState, and the telemetry of a ground that may lag behind the lockstep.
   const auto ack_timeout = std::chrono::duration_cast<std::chrono::milliseconds>(member_timeout);

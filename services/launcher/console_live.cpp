@@ -101,9 +101,8 @@ struct StatusCmd {
   int count = 0;
 };
 
-const char* mode_text(std::uint8_t mode) {
-  static constexpr const char* kNames[] = {"standby", "keep", "reconfiguring", "safe"};
-  return mode < std::size(kNames) ? kNames[mode] : "unknown";
+std::string mode_text(std::uint8_t mode) {  // Housekeeping.mode (MODE_*) in the console's words
+  return std::string(ground::mode_name(static_cast<ground::SpacecraftMode>(mode)));
 }
 
 // What the bus says now: the latest Housekeeping per spacecraft and the world's last StepStatus.

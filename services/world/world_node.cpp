@@ -14,8 +14,8 @@
 
 #include "services/bus/endpoint.hpp"
 #include "services/bus/error.hpp"
+#include "services/bus/playback.hpp"
 #include "services/bus/ready.hpp"
-#include "services/bus/recorder.hpp"
 #include "services/bus/step_buffer.hpp"
 #include "services/world/world_core.hpp"
 
@@ -183,40 +183,12 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
   bus::Writer<ffsim::TruthFrame> truth(participant, bus::topic::truth);
   bus::Writer<ffsim::StepStatus> status(participant, bus::topic::step_status);
   // What we keep past the ground's watermark of our own samples, replayed to a ground of a new session
-  // (DESIGN §6; the same scheme as a spacecraft's, spacecraft_node.cpp).
-  bus::Writer<ffsim::TruthFrame> playback_truth(participant, bus::topic::playback_truth);
-  bus::Writer<ffsim::StepStatus> playback_status(participant, bus::topic::playback_step_status);
-  bus::Recorder<ffsim::TruthFrame> kept_truth(s.recorder.max_steps);
-  bus::Recorder<ffsim::StepStatus> kept_status(s.recorder.max_steps);
-  std::atomic<std::uint64_t> committed{bus::kNothingCommitted};
-  std::atomic<std::uint32_t> ground_session{1};
-  bus::Reader<ffsim::ArchiveWatermark> watermark_reader(
-      participant, bus::topic::watermark,
-      [&](const ffsim::ArchiveWatermark& w, const bus::SampleOrigin& origin) {
-        if (!bus::spoken_by(origin, "ground", 0) || w.sc_id() != ffsim::WORLD_SOURCE_ID) return;
-        committed = w.committed_step();
-        if (w.ground_session() > ground_session) ground_session = w.ground_session();
-      });
-  std::uint32_t replayed_session = 1;
-  const auto record_and_replay = [&] {
-    if (const auto c = committed.load(); c != bus::kNothingCommitted) {
-      kept_truth.committed(c);
-      kept_status.committed(c);
-    }
-    if (ground_session > replayed_session && playback_truth.matched() > 0 && playback_status.matched() > 0) {
-      replayed_session = ground_session;
-      spdlog::info("replaying {} truth frames and step statuses to ground session {}", kept_truth.size(),
-                   replayed_session);
-      kept_truth.start_replay();
-      kept_status.start_replay();
-    }
-    constexpr std::size_t kChunk = 64;
-    const auto none_pending = std::chrono::milliseconds(0);
-    if (kept_truth.replaying() && playback_truth.wait_for_acknowledgments(none_pending))
-      kept_truth.replay_some(kChunk, [&](const auto& x) { playback_truth.write(x); });
-    if (kept_status.replaying() && playback_status.wait_for_acknowledgments(none_pending))
-      kept_status.replay_some(kChunk, [&](const auto& x) { playback_status.write(x); });
-  };
+  // (DESIGN §6, services/bus/playback.hpp).
+  bus::PlaybackSource playback(participant, ffsim::WORLD_SOURCE_ID);
+  bus::PlaybackChannel<ffsim::TruthFrame> playback_truth(participant, bus::topic::playback_truth,
+                                                         s.recorder.max_steps);
+  bus::PlaybackChannel<ffsim::StepStatus> playback_status(participant, bus::topic::playback_step_status,
+                                                          s.recorder.max_steps);
 
   std::atomic<std::uint64_t> foreign{0};
   bus::StepBuffer<ffsim::Actuation> actuations;
@@ -353,7 +325,7 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
       tf.spacecraft().push_back(truth_of(core.truth(id), k, t));
     }
     truth.write(tf);
-    kept_truth.keep(tf, k);
+    playback_truth.keep(tf, k);
     const auto gathered = actuations.wait_for_all(live, k, Clock::now() + member_timeout,
                                                   [&](std::uint32_t id) { return lost.spacecraft(id); });
     std::map<std::uint32_t, ThrustCommand> commands;
@@ -403,8 +375,8 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
     st.deterministic(summary.deterministic);
     st.final_step(k + 1 == steps || live.empty());
     status.write(st);
-    kept_status.keep(st, k);
-    record_and_replay();
+    playback_status.keep(st, k);
+    playback.service(playback_truth, playback_status);
     summary.steps_done = k + 1;
     if (o.progress && (k % 10 == 0 || k + 1 == steps)) {
       std::printf("{\"step\":%llu,\"steps\":%llu,\"t\":%.3f,\"live\":%zu}\n",
@@ -415,11 +387,7 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
   }
   if (foreign > 0) spdlog::warn("foreign actuation samples rejected count={}", foreign.load());
   // A replay still going on when the run ends is finished first (bounded).
-  const auto replay_until = Clock::now() + member_timeout;
-  while ((kept_truth.replaying() || kept_status.replaying()) && Clock::now() < replay_until) {
-    record_and_replay();
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
+  playback.finish(Clock::now() + member_timeout, playback_truth, playback_status);
   // The final StepStatus and the truth must reach everyone (the ground may lag) before the participant goes.
   const auto ack_timeout = std::chrono::duration_cast<std::chrono::milliseconds>(member_timeout);
   if (!truth.wait_for_acknowledgments(ack_timeout) || !status.wait_for_acknowledgments(ack_timeout) ||

@@ -1,0 +1,95 @@
+#pragma once
+// A source's side of the lossless archive (DESIGN §6): it keeps what it wrote past the ground's
+// ArchiveWatermark of its own samples (bus::Recorder) and replays it on ffsim/tm/playback/* to a ground of a
+// new session (a restart). The world and every spacecraft use it the same way:
+//   PlaybackSource source(participant, my_source_id);
+//   PlaybackChannel<ffsim::Housekeeping> hk(participant, topic::playback_housekeeping, max_steps);
+//   ... each step: hk.keep(sample, k); ...; source.service(hk, nav, ...);
+//   ... before leaving: source.finish(deadline, hk, nav, ...);
+// Not thread-safe: the lockstep thread owns the channels; the watermark arrives on a middleware thread.
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <string_view>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "services/bus/endpoint.hpp"
+#include "services/bus/recorder.hpp"
+#include "services/bus/topics.hpp"
+
+namespace ffsim::bus {
+
+template <class T>
+class PlaybackChannel {
+ public:
+  // kept_past_watermark_steps: samples that are not part of the watermark (a spacecraft's ManeuverReport) are
+  // kept that many steps longer.
+  PlaybackChannel(Participant& participant, std::string_view topic, std::uint64_t max_steps,
+                  std::uint64_t kept_past_watermark_steps = 0)
+      : writer_(participant, topic), kept_(max_steps), margin_(kept_past_watermark_steps) {}
+
+  void keep(const T& sample, std::uint64_t step) { kept_.keep(sample, step); }
+  void committed(std::uint64_t step) { kept_.committed(step > margin_ ? step - margin_ : 0); }
+  bool matched() const { return writer_.matched() > 0; }
+  void start_replay() { kept_.start_replay(); }
+  bool replaying() const { return kept_.replaying(); }
+  std::size_t size() const { return kept_.size(); }
+  // The next chunk, once the one before is acknowledged (KEEP_LAST 256 writers: recorder.hpp).
+  void pump() {
+    constexpr std::size_t kChunk = 64;
+    if (kept_.replaying() && writer_.wait_for_acknowledgments(std::chrono::milliseconds(0)))
+      kept_.replay_some(kChunk, [&](const T& x) { writer_.write(x); });
+  }
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    return writer_.wait_for_acknowledgments(timeout);
+  }
+
+ private:
+  Writer<T> writer_;
+  Recorder<T> kept_;
+  std::uint64_t margin_;
+};
+
+class PlaybackSource {
+ public:
+  // source: the ArchiveWatermark.sc_id of our samples (sc_id, or WORLD_SOURCE_ID). The first ground session
+  // needs no replay.
+  PlaybackSource(Participant& participant, std::uint32_t source)
+      : reader_(participant, topic::watermark,
+                [this, source](const ffsim::ArchiveWatermark& w, const SampleOrigin& o) {
+                  if (!spoken_by(o, "ground", 0) || w.sc_id() != source) return;
+                  committed_ = w.committed_step();
+                  if (w.ground_session() > session_) session_ = w.ground_session();
+                }) {}
+
+  // Between steps: trim every channel to the watermark; for a new session, once every channel is matched,
+  // replay all each keeps; then one chunk per channel.
+  template <class... Channel>
+  void service(Channel&... channels) {
+    if (const auto c = committed_.load(); c != kNothingCommitted) (channels.committed(c), ...);
+    if (session_ > replayed_session_ && (channels.matched() && ...)) {
+      replayed_session_ = session_;
+      spdlog::info("replaying {} samples to ground session {}", (channels.size() + ...), replayed_session_);
+      (channels.start_replay(), ...);
+    }
+    (channels.pump(), ...);
+  }
+  // A replay still going on when the run ends is finished first, until `until`.
+  template <class... Channel>
+  void finish(std::chrono::steady_clock::time_point until, Channel&... channels) {
+    while ((channels.replaying() || ...) && std::chrono::steady_clock::now() < until) {
+      service(channels...);
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
+
+ private:
+  std::atomic<std::uint64_t> committed_{kNothingCommitted};
+  std::atomic<std::uint32_t> session_{0};
+  std::uint32_t replayed_session_ = 1;
+  Reader<ffsim::ArchiveWatermark> reader_;  // last: its callback uses the members above
+};
+
+}  // namespace ffsim::bus
