@@ -57,7 +57,9 @@ sensors:
 
 nav:
   filter: ekf
-  prediction: ss_j2
+  prediction: nonlinear_j2
+  cooperative: auto         # three deputies: one joint filter of the formation on every spacecraft
+  process_noise_accel_mps2: 3.0e-9
   p0_pos_m: 10
   p0_vel_mps: 0.05
   rereference_inflation: 4

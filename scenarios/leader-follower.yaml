@@ -49,4 +49,4 @@ control:
 ground:
   decision_period_steps: 6  # one decision per minute at dt = 10 s
   fuel_balancing: chief_rotation
-  chief_rotation_spread_kg: 0.004  # 4 g: a few swaps in ten orbits (each costs a re-reference transient)
+  chief_rotation_spread_kg: 0.0015  # 1.5 g: one swap in ten orbits (each costs a re-reference transient)

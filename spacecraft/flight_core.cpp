@@ -50,7 +50,26 @@ FlightCore::FlightCore(const scenario::FlightSoftwareConfig& cfg)
           std::max(1, static_cast<int>(std::lround(cfg.control.maintenance_period_orbits))),
           false,
           earth_}),
-      ledger_(cfg.mass_kg, cfg.isp_s) {}
+      ledger_(cfg.mass_kg, cfg.isp_s) {
+  const std::size_t deputies = cfg.member_ids.empty() ? 0 : cfg.member_ids.size() - 1;
+  const bool cooperative = cfg.nav.cooperative == scenario::Cooperative::on ||
+                           (cfg.nav.cooperative == scenario::Cooperative::automatic &&
+                            deputies <= cfg.nav.cooperative_max_deputies);
+  if (cooperative) formation_.emplace(relative_config(), cfg.sc_id, cfg.initial_chief_id);
+}
+
+bool FlightCore::relative_ready() const {
+  return formation_ ? formation_->initialized() : relative_.initialized();
+}
+nav::RelVec FlightCore::relative_state() const {
+  return formation_ ? formation_->state() : relative_.state();
+}
+nav::RelMat FlightCore::relative_covariance() const {
+  return formation_ ? formation_->covariance() : relative_.covariance();
+}
+nav::RelativeNavDiagnostics FlightCore::relative_diagnostics() const {
+  return formation_ ? formation_->diagnostics() : relative_.diagnostics();
+}
 
 nav::RelativeNavConfig FlightCore::relative_config() const {
   nav::RelativeNavConfig r;
@@ -93,8 +112,8 @@ double argument_of_latitude(const astro::StateEci& s) {
 // inclination).
 std::optional<astro::Vec3> FlightCore::lqr_control(const StepInputs& in, const PeerReport* chief) {
   const auto period = std::max<std::uint32_t>(1, cfg_.control.lqr_period_steps);
-  if (in.k % period != 0 || !relative_.initialized()) return std::nullopt;
-  if (relative_.diagnostics().sigma_vel_mps > 1e-3) return std::nullopt;  // as the GVE law: converged only
+  if (in.k % period != 0 || !relative_ready()) return std::nullopt;
+  if (relative_diagnostics().sigma_vel_mps > 1e-3) return std::nullopt;  // as the GVE law: converged only
   const double r = chief->abs.pos_eci_m.norm();
   const double n = std::sqrt(earth_.mu_m3ps2 / (r * r * r));
   if (!dlqr_) {
@@ -118,7 +137,7 @@ std::optional<astro::Vec3> FlightCore::lqr_control(const StepInputs& in, const P
   const double u = argument_of_latitude(chief->abs) + n * (in.t_s - chief->t_s);
   const double alpha = in.guidance.alpha0_rad + in.guidance.alpha_dot_radps * (in.t_s - in.guidance.ref_t_s);
   const astro::Vec6 ref = astro::formation::pco_lvlh(in.guidance.rho_m, u + alpha, n);
-  return dlqr_->command(relative_.rel_state_lvlh(), ref, ledger_.mass_kg());
+  return dlqr_->command(relative_state().head<6>(), ref, ledger_.mass_kg());
 }
 
 std::optional<astro::Vec3> FlightCore::control(const StepInputs& in, const PeerReport* chief,
@@ -137,7 +156,7 @@ std::optional<astro::Vec3> FlightCore::control(const StepInputs& in, const PeerR
   // as a δa error (2 δv/n) is tens of metres the controller would "correct" into a real slot error.
   constexpr double kPlanMaxSigmaVel_mps = 1e-3;
   if (keeper_.replan_due(chief->t_s)) {
-    if (relative_.diagnostics().sigma_vel_mps > kPlanMaxSigmaVel_mps) return std::nullopt;
+    if (relative_diagnostics().sigma_vel_mps > kPlanMaxSigmaVel_mps) return std::nullopt;
     const astro::StateEci deputy = astro::frames::lvlh_to_eci(chief->abs, rel_at_chief_t);
     if (auto mrs = control::mean_relative_state(chief->t_s, chief->abs, deputy, earth_)) {
       const control::PcoSlot slot{in.guidance.rho_m, in.guidance.alpha0_rad, in.guidance.alpha_dot_radps,
@@ -215,6 +234,61 @@ void FlightCore::change_chief(const StepInputs& in) {
   }
 }
 
+// The joint filter's chief change (FormationNavigator::rereference) at t_(E−1): the new chief's absolute
+// estimate (its NavState, or our own when we are the new chief), the old chief's (its NavState, our own, or
+// — gone — the virtual chief rebuilt from the new chief's state and our joint estimate of it).
+void FlightCore::change_chief_cooperative(const StepInputs& in) {
+  nav::FormationNavigator& f = *formation_;
+  const std::uint32_t old_chief = last_chief_id_;
+  const PeerReport* nc = find_peer(in.peers, in.chief_id);
+  const PeerReport* oc = find_peer(in.peers, old_chief);
+  std::optional<astro::StateEci> new_abs, old_abs;
+  if (in.chief_id == cfg_.sc_id && last_abs_)
+    new_abs = last_abs_->state;
+  else if (nc != nullptr && nc->abs_valid)
+    new_abs = nc->abs;
+  const bool old_live = old_chief == cfg_.sc_id || oc != nullptr;
+  if (old_chief == cfg_.sc_id && last_abs_)
+    old_abs = last_abs_->state;
+  else if (oc != nullptr && oc->abs_valid)
+    old_abs = oc->abs;
+  else if (new_abs)
+    if (const auto x_new = f.member_state(in.chief_id)) old_abs = virtual_old_chief(*new_abs, *x_new);
+  if (!new_abs || !old_abs || !f.rereference(in.chief_id, *old_abs, *new_abs, old_live)) {
+    f.reset(in.chief_id);
+    ++cold_starts_;
+  }
+}
+
+// Relative navigation with the joint filter (DESIGN §4 order): everyone's step-(k−1) data at t_(k−1), the
+// burns of t_(k−1)⁺, propagate to t_k, own step-k links. The chief runs it too (its own data as the chief's),
+// so that a chief change is a linear map of one state for everyone.
+Result<void> FlightCore::cooperative_navigation(const StepInputs& in, const PeerReport* chief,
+                                                std::optional<astro::Vec6>& rel_at_chief_t) {
+  nav::FormationNavigator& f = *formation_;
+  if (last_chief_id_ != 0 && last_chief_id_ != in.chief_id) change_chief_cooperative(in);
+  std::optional<nav::ChiefData> cd;
+  if (in.chief_id == cfg_.sc_id) {
+    if (last_abs_ && last_own_fix_)
+      cd = nav::ChiefData{true, last_abs_->t_s, last_abs_->state, last_abs_->cov, *last_own_fix_};
+  } else if (chief != nullptr) {
+    cd = nav::ChiefData{chief->abs_valid, chief->t_s, chief->abs, chief->abs_cov, chief->raw_fix};
+  }
+  if (cd && last_own_fix_) {
+    std::vector<nav::MemberReport> peers;
+    peers.reserve(in.peers.size());
+    for (const auto& p : in.peers) peers.push_back({p.sc_id, p.raw_fix, p.links, p.burn_dv_lvlh_mps});
+    const nav::FormationStepInputs step_in{cd->t_s, *last_own_fix_, *cd, peers};
+    last_nis_ = f.fuse_peer_step(step_in).max_nis;
+    if (f.initialized() && chief != nullptr && chief->abs_valid) rel_at_chief_t = f.rel_state_lvlh();
+  }
+  if (f.started()) {
+    if (auto r = f.propagate_to(in.t_s); !r) return r;
+    f.fuse_own(in.t_s, in.own.ranges);
+  }
+  return {};
+}
+
 Result<StepOutputs> FlightCore::step(const StepInputs& in) {
   StepOutputs out;
   const bool is_chief = in.chief_id == cfg_.sc_id;
@@ -252,7 +326,9 @@ Result<StepOutputs> FlightCore::step(const StepInputs& in) {
   for (const auto& p : in.peers)
     if (p.sc_id == in.chief_id) chief = &p;
   std::optional<astro::Vec6> rel_at_chief_t;
-  if (!is_chief) {
+  if (formation_) {
+    if (auto r = cooperative_navigation(in, chief, rel_at_chief_t); !r) return tl::unexpected(r.error());
+  } else if (!is_chief) {
     if (last_chief_id_ != 0 && last_chief_id_ != in.chief_id) change_chief(in);
     if (chief != nullptr && last_own_fix_) {
       std::vector<nav::PartnerEstimate> partners;
@@ -294,7 +370,10 @@ Result<StepOutputs> FlightCore::step(const StepInputs& in) {
       const double needed = control::propellant_for_dv_kg(ledger_.mass_kg(), dv->norm(), cfg_.isp_s);
       if (needed <= fuel_before) {
         ledger_.book(*dv);
-        relative_.apply_own_impulse(*dv);  // the estimates follow the burn executed at t_k⁺
+        if (formation_)
+          formation_->apply_own_impulse(*dv);  // the estimates follow the burn executed at t_k⁺
+        else
+          relative_.apply_own_impulse(*dv);
         if (absolute_.initialized())
           absolute_.apply_impulse(astro::frames::lvlh_vector_to_eci(absolute_.state(), *dv));
         Burn b;
@@ -303,6 +382,7 @@ Result<StepOutputs> FlightCore::step(const StepInputs& in) {
         b.fuel_used_kg = needed;
         b.fuel_left_kg = cfg_.fuel_kg - ledger_.propellant_used_kg();
         out.burn = b;
+        out.nav.burn_dv_lvlh_mps = *dv;
       }
     }
   }
@@ -316,11 +396,12 @@ Result<StepOutputs> FlightCore::step(const StepInputs& in) {
   }
   out.nav.chief_id = in.chief_id;
   if (out.nav.abs_valid) last_abs_ = {in.t_s, out.nav.abs, out.nav.abs_cov};
-  out.nav.rel_valid = !is_chief && relative_.initialized();
+  out.nav.rel_valid = !is_chief && relative_ready();
   if (out.nav.rel_valid) {
-    out.nav.rel_lvlh = relative_.rel_state_lvlh();
-    out.nav.rel_cov = relative_.covariance().topLeftCorner<6, 6>();
-    out.nav.range_bias_m = relative_.range_bias_m();
+    const nav::RelVec x = relative_state();
+    out.nav.rel_lvlh = x.head<6>();
+    out.nav.rel_cov = relative_covariance().topLeftCorner<6, 6>();
+    out.nav.range_bias_m = x(nav::kBiasIndex);
   }
   out.ranges = in.own.ranges;
   auto& h = out.health;
@@ -331,7 +412,7 @@ Result<StepOutputs> FlightCore::step(const StepInputs& in) {
   h.dv_used_mps = ledger_.total_dv_l2_mps();
   h.dv_used_l1_mps = ledger_.total_dv_l1_mps();
   if (out.nav.rel_valid) {
-    const auto d = relative_.diagnostics();
+    const auto d = relative_diagnostics();
     h.nav_sigma_pos_m = d.sigma_pos_m;
     h.nav_sigma_vel_mps = d.sigma_vel_mps;
     rejected_ = total(d.counts);

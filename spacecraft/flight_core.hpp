@@ -16,6 +16,7 @@
 #include "spacecraft/control/lqr.hpp"
 #include "spacecraft/control/thruster.hpp"
 #include "spacecraft/nav/absolute_filter.hpp"
+#include "spacecraft/nav/formation_navigator.hpp"
 #include "spacecraft/nav/relative_navigator.hpp"
 
 namespace ffsim::fsw {
@@ -47,6 +48,7 @@ struct NavOutput {
   astro::Vec6 rel_lvlh = astro::Vec6::Zero();
   astro::Mat6 rel_cov = astro::Mat6::Zero();
   double range_bias_m = 0.0;
+  astro::Vec3 burn_dv_lvlh_mps = astro::Vec3::Zero();  // impulse executed at t_k⁺ (own LVLH), zero if none
 };
 
 // What a peer published for step k−1 in its NavState: the NavOutput it computed, stamped with its id and
@@ -110,11 +112,20 @@ class FlightCore {
                                      const astro::Vec6& rel_at_chief_t);
   std::optional<astro::Vec3> lqr_control(const StepInputs& in, const PeerReport* chief);
   void change_chief(const StepInputs& in);
+  void change_chief_cooperative(const StepInputs& in);
+  Result<void> cooperative_navigation(const StepInputs& in, const PeerReport* chief,
+                                      std::optional<astro::Vec6>& rel_at_chief_t);
+  // The relative estimate in use: the joint filter's own block (nav.cooperative) or the deputy's filter.
+  bool relative_ready() const;
+  nav::RelVec relative_state() const;
+  nav::RelMat relative_covariance() const;
+  nav::RelativeNavDiagnostics relative_diagnostics() const;
 
   scenario::FlightSoftwareConfig cfg_;
   astro::EarthConstants earth_;
   nav::AbsoluteFilter absolute_;
   nav::RelativeNavigator relative_;
+  std::optional<nav::FormationNavigator> formation_;  // nav.cooperative: replaces relative_
   control::TwoImpulseKeeper keeper_;
   std::optional<control::DlqrKeeper> dlqr_;  // control.law lqr: built at the first decision
   control::DeltaVLedger ledger_;

@@ -64,6 +64,7 @@ PeerReport peer_report(const ffsim::NavState& n) {
   p.rel_lvlh << vec3(n.rel_pos_lvlh_m()), vec3(n.rel_vel_lvlh_mps());
   p.rel_cov = cov_of(n.rel_cov());
   p.range_bias_m = n.range_bias_m();
+  p.burn_dv_lvlh_mps = vec3(n.burn_dv_lvlh_mps());
   for (const auto& l : n.links())
     p.links.push_back({l.to_id(), l.valid(), l.valid(), l.range_m(), l.range_rate_mps()});
   return p;
@@ -349,6 +350,7 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     put3(ns.rel_vel_lvlh_mps(), out->nav.rel_lvlh.tail<3>());
     put_cov(ns.rel_cov(), out->nav.rel_cov);
     ns.range_bias_m(out->nav.range_bias_m);
+    put3(ns.burn_dv_lvlh_mps(), out->burn ? out->burn->dv_lvlh_mps : astro::Vec3::Zero());
     nav_writer.write(ns);
     playback_nav.keep(ns, k);
     const auto& h = out->health;

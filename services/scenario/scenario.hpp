@@ -104,21 +104,28 @@ struct Sensors {
 // ---- flight software ------------------------------------------------------------------------------------
 enum class FilterKind { ekf, ukf };
 enum class PredictionModel { hcw, ss_j2, nonlinear_j2 };
+// Relative navigation: one filter per deputy (off), or every spacecraft estimating the whole formation
+// (on: spacecraft/nav/formation_navigator.hpp); auto: on up to cooperative_max_deputies deputies.
+enum class Cooperative { automatic, on, off };
 
 struct Nav {
   FilterKind filter = FilterKind::ekf;
-  PredictionModel prediction = PredictionModel::ss_j2;
-  double p0_pos_m = 10.0;        // initial 1σ relative position per axis
-  double p0_vel_mps = 0.05;      // initial 1σ relative velocity per axis
-  double p0_range_bias_m = 0.5;  // initial 1σ of the range-bias state
+  PredictionModel prediction = PredictionModel::nonlinear_j2;
+  Cooperative cooperative = Cooperative::automatic;
+  std::uint32_t cooperative_max_deputies = 4;  // the joint filter costs O((7 deputies)³) per update
+  double p0_pos_m = 10.0;                      // initial 1σ relative position per axis
+  double p0_vel_mps = 0.05;                    // initial 1σ relative velocity per axis
+  double p0_range_bias_m = 0.5;                // initial 1σ of the range-bias state
   // Unmodelled differential acceleration, 1σ per axis, as a Gauss–Markov process of correlation time τ: the
-  // filter's white-noise PSD is its zero-frequency value q = 2σ²τ (m²/s³).
-  double process_noise_accel_mps2 = 1e-6;
+  // filter's white-noise PSD is its zero-frequency value q = 2σ²τ (m²/s³). The default suits the nonlinear-J2
+  // model and identical spacecraft a few km apart: what it leaves out (J3–J6, drag) differs across 500 m by
+  // ~5e-9 m/s² (J3 gradient) and ~3e-9 m/s² (drag density gradient). SS-J2 misses the periodic J2 terms,
+  // ~1e-6 m/s² at 500 m; spacecraft of different ballistic coefficients need their differential drag here.
+  double process_noise_accel_mps2 = 3e-9;
   double process_noise_tau_s = 600.0;
   double gate_probability = 0.9999;             // chi-square gate (0,1)
   double rereference_inflation = 4.0;           // P multiplier at a chief change (≥ 1)
   std::uint32_t rereference_settle_steps = 30;  // steps of relaxed gating after a chief change
-  bool estimate_differential_drag = false;
   double ukf_alpha = 1.0;
   double ukf_beta = 2.0;
   std::optional<double> ukf_kappa;  // absent: 3 − n
@@ -269,6 +276,7 @@ Result<FlightSoftwareConfig> read_flight_software_file(const std::string& path);
 const char* to_string(Geometry g);
 const char* to_string(FilterKind f);
 const char* to_string(PredictionModel p);
+const char* to_string(Cooperative c);
 const char* to_string(ControlLaw c);
 const char* to_string(RestartPolicy r);
 const char* to_string(FuelBalancing f);

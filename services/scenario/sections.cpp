@@ -22,6 +22,11 @@ const std::vector<std::pair<std::string, PredictionModel>>& prediction_names() {
       {"nonlinear_j2", PredictionModel::nonlinear_j2}};
   return names;
 }
+const std::vector<std::pair<std::string, Cooperative>>& cooperative_names() {
+  static const std::vector<std::pair<std::string, Cooperative>> names{
+      {"auto", Cooperative::automatic}, {"on", Cooperative::on}, {"off", Cooperative::off}};
+  return names;
+}
 const std::vector<std::pair<std::string, ControlLaw>>& control_law_names() {
   static const std::vector<std::pair<std::string, ControlLaw>> names{{"gve", ControlLaw::gve},
                                                                      {"lqr", ControlLaw::lqr}};
@@ -78,6 +83,7 @@ namespace ffsim::scenario {
 const char* to_string(Geometry g) { return detail::name_of(detail::geometry_names(), g); }
 const char* to_string(FilterKind f) { return detail::name_of(detail::filter_names(), f); }
 const char* to_string(PredictionModel p) { return detail::name_of(detail::prediction_names(), p); }
+const char* to_string(Cooperative c) { return detail::name_of(detail::cooperative_names(), c); }
 const char* to_string(ControlLaw c) { return detail::name_of(detail::control_law_names(), c); }
 const char* to_string(RestartPolicy r) { return detail::name_of(detail::restart_names(), r); }
 const char* to_string(FuelBalancing f) { return detail::name_of(detail::fuel_balancing_names(), f); }
@@ -116,6 +122,8 @@ void read_nav(MapReader& parent, const std::string& key, Nav& out) {
   MapReader n = parent.child(key);
   n.enumeration("filter", out.filter, filter_names());
   n.enumeration("prediction", out.prediction, prediction_names());
+  n.enumeration("cooperative", out.cooperative, cooperative_names());
+  n.uint32("cooperative_max_deputies", out.cooperative_max_deputies, 1, 64);
   n.number("p0_pos_m", out.p0_pos_m, Range::positive());
   n.number("p0_vel_mps", out.p0_vel_mps, Range::positive());
   n.number("p0_range_bias_m", out.p0_range_bias_m, Range::positive());
@@ -124,7 +132,6 @@ void read_nav(MapReader& parent, const std::string& key, Nav& out) {
   n.number("gate_probability", out.gate_probability, Range::open(0.0, 1.0));
   n.number("rereference_inflation", out.rereference_inflation, Range::closed(1.0, 1e6));
   n.uint32("rereference_settle_steps", out.rereference_settle_steps, 0, 1000000);
-  n.boolean("estimate_differential_drag", out.estimate_differential_drag);
   n.number("ukf_alpha", out.ukf_alpha, {0.0, 1.0, false, true});
   n.number("ukf_beta", out.ukf_beta, Range::non_negative());
   double kappa = 0.0;
@@ -180,6 +187,8 @@ void emit_nav(YAML::Emitter& e, const Nav& n) {
   e << YAML::BeginMap;
   kv(e, "filter", to_string(n.filter));
   kv(e, "prediction", to_string(n.prediction));
+  kv(e, "cooperative", to_string(n.cooperative));
+  kv(e, "cooperative_max_deputies", n.cooperative_max_deputies);
   kv(e, "p0_pos_m", n.p0_pos_m);
   kv(e, "p0_vel_mps", n.p0_vel_mps);
   kv(e, "p0_range_bias_m", n.p0_range_bias_m);
@@ -188,7 +197,6 @@ void emit_nav(YAML::Emitter& e, const Nav& n) {
   kv(e, "gate_probability", n.gate_probability);
   kv(e, "rereference_inflation", n.rereference_inflation);
   kv(e, "rereference_settle_steps", n.rereference_settle_steps);
-  kv(e, "estimate_differential_drag", n.estimate_differential_drag);
   kv(e, "ukf_alpha", n.ukf_alpha);
   kv(e, "ukf_beta", n.ukf_beta);
   if (n.ukf_kappa) kv(e, "ukf_kappa", *n.ukf_kappa);

@@ -12,9 +12,45 @@ using astro::Mat6;
 using astro::Vec3;
 using astro::Vec6;
 
-namespace {
+namespace detail {
 bool finite_state(const astro::StateEci& s) { return s.pos_eci_m.allFinite() && s.vel_eci_mps.allFinite(); }
-}  // namespace
+
+std::optional<astro::StateEci> differencing_frame(const ChiefData& c, double t_s, double epoch_tol_s) {
+  if (c.abs_valid && finite_state(c.abs) && std::fabs(c.t_s - t_s) <= epoch_tol_s) return c.abs;
+  if (c.raw_fix.valid && c.raw_fix.pos_eci_m.allFinite() && c.raw_fix.vel_eci_mps.allFinite())
+    return astro::StateEci{c.raw_fix.pos_eci_m, c.raw_fix.vel_eci_mps};
+  return std::nullopt;
+}
+
+void tally(FuseSummary& s, const UpdateReport& r) {
+  if (r.accepted) {
+    ++s.accepted;
+    if (r.nis > s.max_nis) s.max_nis = r.nis;
+  } else {
+    ++s.rejected;
+  }
+}
+
+RelativeNavDiagnostics diagnostics_of(const Chi2Gate& gate, double gnss_nis, double range_nis,
+                                      const RelMat* p, int settle_left, int ukf_jitter_events) {
+  RelativeNavDiagnostics d;
+  d.counts = gate.counts();
+  d.last_gnss_nis = gnss_nis;
+  d.last_range_nis = range_nis;
+  if (p) {
+    d.sigma_pos_m = std::sqrt(p->topLeftCorner<3, 3>().trace());
+    d.sigma_vel_mps = std::sqrt(p->block<3, 3>(3, 3).trace());
+    d.sigma_bias_m = std::sqrt((*p)(kBiasIndex, kBiasIndex));
+  }
+  d.relaxed = gate.relaxed();
+  d.settle_steps_left = settle_left;
+  d.ukf_jitter_events = ukf_jitter_events;
+  return d;
+}
+}  // namespace detail
+
+using detail::finite_state;
+using detail::tally;
 
 RelativeNavigator::RelativeNavigator(const RelativeNavConfig& cfg, std::uint32_t chief_id)
     : cfg_(cfg), chief_id_(chief_id), ukf_(cfg.ukf), gate_(cfg.gate) {}
@@ -65,28 +101,11 @@ void RelativeNavigator::start_settle() {
   gate_.set_relaxed(settle_left_ > 0);
 }
 
-namespace {
-void tally(FuseSummary& s, const UpdateReport& r) {
-  if (r.accepted) {
-    ++s.accepted;
-    if (r.nis > s.max_nis) s.max_nis = r.nis;
-  } else {
-    ++s.rejected;
-  }
-}
-}  // namespace
-
 FuseSummary RelativeNavigator::fuse_peer_step(const PeerStepInputs& in) {
   FuseSummary s;
   const ChiefData& c = in.chief;
-  const bool chief_abs_ok = c.abs_valid && finite_state(c.abs) && std::isfinite(c.t_s);
-  if (chief_abs_ok) chief_ = c;
-  // The frame of the differenced fix: the chief's absolute estimate of that epoch, else its raw fix.
-  std::optional<astro::StateEci> frame;
-  if (chief_abs_ok && std::fabs(c.t_s - in.t_s) <= cfg_.fix_epoch_tol_s)
-    frame = c.abs;
-  else if (c.raw_fix.valid && c.raw_fix.pos_eci_m.allFinite() && c.raw_fix.vel_eci_mps.allFinite())
-    frame = astro::StateEci{c.raw_fix.pos_eci_m, c.raw_fix.vel_eci_mps};
+  if (c.abs_valid && finite_state(c.abs) && std::isfinite(c.t_s)) chief_ = c;
+  const std::optional<astro::StateEci> frame = detail::differencing_frame(c, in.t_s, cfg_.fix_epoch_tol_s);
   const bool pair = in.own_fix.valid && c.raw_fix.valid &&
                     std::fabs(in.own_fix.t_s - c.raw_fix.t_s) <= cfg_.fix_epoch_tol_s &&
                     std::fabs(in.own_fix.t_s - in.t_s) <= cfg_.fix_epoch_tol_s;
@@ -318,18 +337,9 @@ void RelativeNavigator::initialize_from_absolute(std::uint32_t new_chief_id, dou
 }
 
 RelativeNavDiagnostics RelativeNavigator::diagnostics() const {
-  RelativeNavDiagnostics d;
-  d.counts = gate_.counts();
-  d.last_gnss_nis = last_gnss_nis_;
-  d.last_range_nis = last_range_nis_;
   const RelMat p = covariance();
-  d.sigma_pos_m = std::sqrt(p.topLeftCorner<3, 3>().trace());
-  d.sigma_vel_mps = std::sqrt(p.block<3, 3>(3, 3).trace());
-  d.sigma_bias_m = std::sqrt(p(kBiasIndex, kBiasIndex));
-  d.relaxed = gate_.relaxed();
-  d.settle_steps_left = settle_left_;
-  d.ukf_jitter_events = ukf_.jitter_events();
-  return d;
+  return detail::diagnostics_of(gate_, last_gnss_nis_, last_range_nis_, &p, settle_left_,
+                                ukf_.jitter_events());
 }
 
 }  // namespace ffsim::fsw::nav

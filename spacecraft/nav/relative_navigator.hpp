@@ -116,6 +116,18 @@ struct RelativeNavDiagnostics {
   int ukf_jitter_events = 0;
 };
 
+// Shared by RelativeNavigator and FormationNavigator (formation_navigator.hpp).
+namespace detail {
+bool finite_state(const astro::StateEci& s);
+// The chief's state the differenced fixes of epoch t_s are rotated with: its absolute estimate of that epoch,
+// else its raw fix; nullopt if neither is usable.
+std::optional<astro::StateEci> differencing_frame(const ChiefData& c, double t_s, double epoch_tol_s);
+void tally(FuseSummary& s, const UpdateReport& r);
+// Counts and NIS from the gate, σ from the own 7-state covariance p (nullptr: not initialised).
+RelativeNavDiagnostics diagnostics_of(const Chi2Gate& gate, double gnss_nis, double range_nis,
+                                      const RelMat* p, int settle_left, int ukf_jitter_events);
+}  // namespace detail
+
 class RelativeNavigator {
  public:
   RelativeNavigator(const RelativeNavConfig& cfg, std::uint32_t chief_id);

@@ -2,11 +2,12 @@
 // truth over the last half orbit, mean over seeds 1–5 and the three deputies, for ranging on (EKF), ranging
 // off (EKF) and ranging on (UKF). Each configuration is a real `ffsim run` (world, four spacecraft, ground)
 // read back with `ffsim analyze --json` (services/launcher/run_summary.hpp). The table is printed for the
-// record. Criteria: LOS-to-chief RMS with ranging ≤ 1/3 of without; relative-state NEES inside its 95 % χ²(6)
-// band on ≥ 90 % of steps; UKF position RMS ≤ 1.1 × EKF. The 3D position ratio (ranging on/off) is asserted ≤
-// 0.85 as a regression guard: the issue asks 0.6, which this filter does not reach yet (measured ≈ 0.8:
-// ranging to the chief fixes the line of sight only; partner links are fused only from a better-informed
-// partner, and in the demo the three deputies are equally informed, so they are skipped).
+// record. Criteria (issue 5): LOS-to-chief RMS with ranging ≤ 1/3 of without; 3D relative-position RMS ≤ 0.6
+// × without; relative-state NEES inside its 95 % χ²(6) band on ≥ 90 % of steps; UKF position RMS ≤ 1.1 × EKF.
+// The demo runs the joint formation filter (nav.cooperative auto, spacecraft/nav/formation_navigator.hpp):
+// measured LOS 0.066 and 3D 0.19 of the ranging-off values. With one filter per deputy they were 0.35 and
+// 0.43 (nonlinear J2, same process noise): a lone deputy cannot tell its range bias from the scale of its
+// relative orbit.
 
 #include <sys/wait.h>
 
@@ -88,10 +89,10 @@ TEST(NavAccuracy, DemoRangingEkfUkf) {
        {std::pair{"ekf, ranging on ", on}, {"ekf, ranging off", off}, {"ukf, ranging on ", ukf}})
     std::printf("%s   %9.4f  %9.4f  %10.2f  %12.3f\n", name, f.los_rms_m, f.pos_rms_m, f.nees_mean,
                 f.nees_in_band);
-  std::printf("LOS on/off %.3f (≤ 1/3)  3D on/off %.3f (issue: ≤ 0.6)  UKF/EKF 3D %.3f (≤ 1.1)\n",
+  std::printf("LOS on/off %.3f (≤ 1/3)  3D on/off %.3f (≤ 0.6)  UKF/EKF 3D %.3f (≤ 1.1)\n",
               on.los_rms_m / off.los_rms_m, on.pos_rms_m / off.pos_rms_m, ukf.pos_rms_m / on.pos_rms_m);
   EXPECT_LE(on.los_rms_m, off.los_rms_m / 3.0);
-  EXPECT_LE(on.pos_rms_m, 0.85 * off.pos_rms_m);
+  EXPECT_LE(on.pos_rms_m, 0.6 * off.pos_rms_m);
   EXPECT_GE(on.nees_in_band, 0.9);
   EXPECT_GE(ukf.nees_in_band, 0.9);
   EXPECT_LE(ukf.pos_rms_m, 1.1 * on.pos_rms_m);

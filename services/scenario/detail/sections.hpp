@@ -15,6 +15,7 @@ namespace ffsim::scenario::detail {
 const std::vector<std::pair<std::string, Geometry>>& geometry_names();
 const std::vector<std::pair<std::string, FilterKind>>& filter_names();
 const std::vector<std::pair<std::string, PredictionModel>>& prediction_names();
+const std::vector<std::pair<std::string, Cooperative>>& cooperative_names();
 const std::vector<std::pair<std::string, ControlLaw>>& control_law_names();
 const std::vector<std::pair<std::string, RestartPolicy>>& restart_names();
 const std::vector<std::pair<std::string, FuelBalancing>>& fuel_balancing_names();

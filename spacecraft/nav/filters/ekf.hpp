@@ -1,5 +1,5 @@
 #pragma once
-// Discrete extended Kalman filter over a fixed-size state of N elements.
+// Discrete extended Kalman filter over a state of N elements (N = Eigen::Dynamic: sized by reset()).
 // Source: [Alfriend2010] Sec. 3.8: propagation (3.56)/(3.59), covariance (3.58), gain (3.60), state update
 //   (3.61) with the sign corrected to x̂⁺ = x̂⁻ + K(y − h(x̂⁻)) (the book prints −K: errata table,
 //   shared/research/seed-001-book-ch1-5.md §9, line 1464), Joseph covariance update (3.62).
@@ -20,7 +20,12 @@ namespace ffsim::fsw::nav {
 template <int N>
 class Ekf {
  public:
-  Ekf() : x_(StateVec<N>::Zero()), p_(StateMat<N>::Identity()) {}
+  Ekf() {
+    if constexpr (N != Eigen::Dynamic) {
+      x_.setZero();
+      p_.setIdentity();
+    }
+  }
   Ekf(const StateVec<N>& x0, const StateMat<N>& p0) { reset(x0, p0); }
 
   void reset(const StateVec<N>& x0, const StateMat<N>& p0) {
@@ -63,7 +68,7 @@ class Ekf {
     // K = P Hᵀ S⁻¹ (3.60), computed as (S⁻¹ H P)ᵀ with the Cholesky factor of S.
     const GainMat<N> k = llt.solve(hj * p_).transpose();
     x_ += k * nu;  // (3.61), sign corrected (errata §9, L1464)
-    const StateMat<N> ikh = StateMat<N>::Identity() - k * hj;
+    const StateMat<N> ikh = StateMat<N>::Identity(x_.size(), x_.size()) - k * hj;
     const StateMat<N> p = ikh * p_ * ikh.transpose() + k * m.noise() * k.transpose();  // Joseph (3.62)
     p_ = 0.5 * (p + p.transpose());
     return rep;

@@ -1,5 +1,6 @@
 #pragma once
-// Unscented Kalman filter, additive-noise form (UKF-A), over a fixed-size state of N elements.
+// Unscented Kalman filter, additive-noise form (UKF-A), over a state of N elements (N = Eigen::Dynamic: sized
+// by reset(), the weights following the size).
 // Source: [Alfriend2010] Sec. 3.9, Table 3.1 (3.67)–(3.80), weights (3.63)–(3.66):
 //   λ = α²(N + κ) − N, γ = √(N + λ), W0m = λ/(N + λ), W0c = W0m + 1 − α² + β, Wi = 1/(2(N + λ)); defaults
 //   α = 1, β = 2, κ = 3 − N (issue 5 item 1). Step 4 redraws the sigma points from x̂⁻, P⁻ (the book prints
@@ -39,11 +40,15 @@ struct UkfParams {
 template <int N>
 class Ukf {
  public:
-  static constexpr int kSigma = 2 * N + 1;
+  static constexpr int kSigma = N == Eigen::Dynamic ? Eigen::Dynamic : 2 * N + 1;
   using SigmaMat = Eigen::Matrix<double, N, kSigma>;
   using MeasSigma = Eigen::Matrix<double, Eigen::Dynamic, kSigma, Eigen::ColMajor, kMaxMeasDim, kSigma>;
 
-  explicit Ukf(const UkfParams& params = {}) : x_(StateVec<N>::Zero()), p_(StateMat<N>::Identity()) {
+  explicit Ukf(const UkfParams& params = {}) {
+    if constexpr (N != Eigen::Dynamic) {
+      x_.setZero();
+      p_.setIdentity();
+    }
     set_params(params);
   }
   Ukf(const StateVec<N>& x0, const StateMat<N>& p0, const UkfParams& params = {}) {
@@ -53,7 +58,8 @@ class Ukf {
 
   void set_params(const UkfParams& params) {
     params_ = params;
-    const double n = N;
+    if (N == Eigen::Dynamic && x_.size() == 0) return;  // the weights follow the size: reset() sets them
+    const double n = static_cast<double>(x_.size());
     const double kappa = params.kappa.value_or(3.0 - n);
     lambda_ = params.alpha * params.alpha * (n + kappa) - n;  // (3.63)
     FFSIM_ASSERT(n + lambda_ > 0.0, "Ukf: N + λ = {} must be > 0 (α = {}, κ = {})", n + lambda_, params.alpha,
@@ -64,14 +70,16 @@ class Ukf {
     wi_ = 1.0 / (2.0 * (n + lambda_));                              // (3.66)
   }
   void reset(const StateVec<N>& x0, const StateMat<N>& p0) {
+    const bool resized = x0.size() != x_.size();
     x_ = x0;
     p_ = 0.5 * (p0 + p0.transpose());
+    if (resized) set_params(params_);
   }
   const StateVec<N>& state() const { return x_; }
   const StateMat<N>& covariance() const { return p_; }
   double gamma() const { return gamma_; }
-  double weight_mean(int i) const { return i == 0 ? wm0_ : wi_; }
-  double weight_cov(int i) const { return i == 0 ? wc0_ : wi_; }
+  double weight_mean(Eigen::Index i) const { return i == 0 ? wm0_ : wi_; }
+  double weight_cov(Eigen::Index i) const { return i == 0 ? wc0_ : wi_; }
   int jitter_events() const { return jitter_events_; }
 
   // Sigma points [x, x + γ√P, x − γ√P] (3.69); false if P cannot be factored even with the jitter.
@@ -81,10 +89,11 @@ class Ukf {
     Eigen::LLT<StateMat<N>> llt(ps);
     if (llt.info() != Eigen::Success) {
       const double scale = std::max(ps.diagonal().cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
+      const auto n = ps.rows();
       double eps = params_.jitter_rel;
       bool ok = false;
       for (int j = 0; j < params_.max_jitter_tries && !ok; ++j, eps *= 10.0) {
-        const StateMat<N> pj = ps + eps * scale * StateMat<N>::Identity();
+        const StateMat<N> pj = ps + eps * scale * StateMat<N>::Identity(n, n);
         llt.compute(pj);
         if (llt.info() == Eigen::Success) {
           ps = pj;
@@ -95,10 +104,12 @@ class Ukf {
       if (!ok) return false;
     }
     const StateMat<N> l = llt.matrixL();
+    const auto n = x.size();
+    out.resize(n, 2 * n + 1);
     out.col(0) = x;
-    for (int i = 0; i < N; ++i) {
+    for (Eigen::Index i = 0; i < n; ++i) {
       out.col(1 + i) = x + gamma_ * l.col(i);
-      out.col(1 + N + i) = x - gamma_ * l.col(i);
+      out.col(1 + n + i) = x - gamma_ * l.col(i);
     }
     if (p_used) *p_used = ps;
     return true;
@@ -110,16 +121,17 @@ class Ukf {
   bool predict(F&& f, const StateMat<N>& q) {
     SigmaMat xs;
     if (!sigma_points(x_, p_, xs)) return false;
-    for (int i = 0; i < kSigma; ++i) {
+    const auto ns = xs.cols();
+    for (Eigen::Index i = 0; i < ns; ++i) {
       xs.col(i) = f(StateVec<N>(xs.col(i)));
       if (!xs.col(i).allFinite()) return false;
     }
     // Σ Wm 𝒳 written as 𝒳0 + Σ_{i≥1} Wi (𝒳i − 𝒳0) (ΣWm = 1): no cancellation of large weights at small α.
-    StateVec<N> xm = StateVec<N>::Zero();
-    for (int i = 1; i < kSigma; ++i) xm += wi_ * (xs.col(i) - xs.col(0));
+    StateVec<N> xm = StateVec<N>::Zero(x_.size());
+    for (Eigen::Index i = 1; i < ns; ++i) xm += wi_ * (xs.col(i) - xs.col(0));
     xm += xs.col(0);
     StateMat<N> p = q;
-    for (int i = 0; i < kSigma; ++i) {
+    for (Eigen::Index i = 0; i < ns; ++i) {
       const StateVec<N> d = xs.col(i) - xm;
       p += weight_cov(i) * d * d.transpose();
     }
@@ -137,18 +149,19 @@ class Ukf {
     SigmaMat xs;
     StateMat<N> p_used;
     if (!sigma_points(x_, p_, xs, &p_used)) return reject(RejectReason::singular);
-    MeasSigma ys(md, kSigma);
-    for (int i = 0; i < kSigma; ++i) {
+    const auto ns = xs.cols();
+    MeasSigma ys(md, ns);
+    for (Eigen::Index i = 0; i < ns; ++i) {
       const MeasVec yi = m.predict(StateVec<N>(xs.col(i)));
       if (yi.size() != md || !yi.allFinite()) return reject(RejectReason::model_invalid);
       ys.col(i) = yi;
     }
     MeasVec ym = MeasVec::Zero(md);  // (3.75), in the same deviation form as the predicted mean
-    for (int i = 1; i < kSigma; ++i) ym += wi_ * (ys.col(i) - ys.col(0));
+    for (Eigen::Index i = 1; i < ns; ++i) ym += wi_ * (ys.col(i) - ys.col(0));
     ym += ys.col(0);
-    MeasMat pyy = m.noise();                   // (3.76)
-    GainMat<N> pxy = GainMat<N>::Zero(N, md);  // (3.77)
-    for (int i = 0; i < kSigma; ++i) {
+    MeasMat pyy = m.noise();                           // (3.76)
+    GainMat<N> pxy = GainMat<N>::Zero(x_.size(), md);  // (3.77)
+    for (Eigen::Index i = 0; i < ns; ++i) {
       const MeasVec dy = ys.col(i) - ym;
       const StateVec<N> dx = xs.col(i) - x_;
       pyy += weight_cov(i) * dy * dy.transpose();
@@ -172,12 +185,12 @@ class Ukf {
     const Eigen::LLT<StateMat<N>> lp(p_used);
     const MeasJac<N> ht = lp.solve(pxy).transpose();
     MeasMat rt = m.noise();
-    for (int i = 0; i < kSigma; ++i) {
+    for (Eigen::Index i = 0; i < ns; ++i) {
       const MeasVec e = ys.col(i) - ym - ht * (xs.col(i) - x_);
       rt += weight_cov(i) * e * e.transpose();
     }
     x_ += k * nu;  // (3.79)
-    const StateMat<N> ikh = StateMat<N>::Identity() - k * ht;
+    const StateMat<N> ikh = StateMat<N>::Identity(x_.size(), x_.size()) - k * ht;
     const StateMat<N> p = ikh * p_used * ikh.transpose() + k * rt * k.transpose();  // = P⁻ − K P_yy Kᵀ (3.80)
     p_ = 0.5 * (p + p.transpose());
     return rep;

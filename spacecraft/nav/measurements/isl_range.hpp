@@ -35,6 +35,26 @@ struct IslNoise {
   double extra_range_var_m2 = 0.0;  // e.g. an unmodelled (foreign) bias, treated as white
 };
 
+// y = [range; range-rate] of the valid parts of a link, and their noise R (diagonal).
+inline MeasVec link_value(const RangeObservation& obs) {
+  MeasVec y((obs.range_valid ? 1 : 0) + (obs.rate_valid ? 1 : 0));
+  int row = 0;
+  if (obs.range_valid) y(row++) = obs.range_m;
+  if (obs.rate_valid) y(row++) = obs.range_rate_mps;
+  return y;
+}
+inline MeasMat link_noise(const RangeObservation& obs, const IslNoise& n) {
+  const int m = (obs.range_valid ? 1 : 0) + (obs.rate_valid ? 1 : 0);
+  MeasMat r = MeasMat::Zero(m, m);
+  int row = 0;
+  if (obs.range_valid) {
+    r(row, row) = n.sigma_range_m * n.sigma_range_m + n.extra_range_var_m2;
+    ++row;
+  }
+  if (obs.rate_valid) r(row, row) = n.sigma_rate_mps * n.sigma_rate_mps;
+  return r;
+}
+
 template <int N>
 class IslRange final : public Measurement<N> {
  public:
@@ -98,30 +118,11 @@ class IslRange final : public Measurement<N> {
 
  private:
   IslRange(const RangeObservation& obs, const IslNoise& noise, int bias_index, const astro::Vec6& partner)
-      : Measurement<N>(value(obs), covariance(obs, noise)),
+      : Measurement<N>(link_value(obs), link_noise(obs, noise)),
         partner_(partner),
         bias_index_(bias_index),
         use_range_(obs.range_valid),
         use_rate_(obs.rate_valid) {}
-  static MeasVec value(const RangeObservation& obs) {
-    MeasVec y((obs.range_valid ? 1 : 0) + (obs.rate_valid ? 1 : 0));
-    int row = 0;
-    if (obs.range_valid) y(row++) = obs.range_m;
-    if (obs.rate_valid) y(row++) = obs.range_rate_mps;
-    return y;
-  }
-  static MeasMat covariance(const RangeObservation& obs, const IslNoise& n) {
-    const int m = (obs.range_valid ? 1 : 0) + (obs.rate_valid ? 1 : 0);
-    MeasMat r = MeasMat::Zero(m, m);
-    int row = 0;
-    if (obs.range_valid) {
-      r(row, row) = n.sigma_range_m * n.sigma_range_m + n.extra_range_var_m2;
-      ++row;
-    }
-    if (obs.rate_valid) r(row, row) = n.sigma_rate_mps * n.sigma_rate_mps;
-    return r;
-  }
-
   astro::Vec6 partner_;
   int bias_index_;
   bool use_range_;

@@ -214,3 +214,49 @@ TEST(Ekf, JosephKeepsCovarianceSymmetricPositiveDefinite) {
 
 }  // namespace
 }  // namespace ffsim::fsw::nav
+
+namespace ffsim::fsw::nav {
+namespace {
+// The filters sized at run time (N = Eigen::Dynamic, the joint formation filter) are the same arithmetic as
+// the fixed-size ones: on the AC-34 problem they agree to rounding (1e-12 m; P relative 1e-12), the UKF's
+// weights following the size set by reset() (κ = 3 − n).
+TEST(Filters, DynamicSizeEqualsFixedSize) {
+  const LinearProblem lp;
+  test::Noise noise(7);
+  Ekf<6> ekf6(lp.x0, lp.p0);
+  Ukf<6> ukf6(lp.x0, lp.p0);
+  Ekf<Eigen::Dynamic> ekfd;
+  Ukf<Eigen::Dynamic> ukfd;
+  ekfd.reset(Eigen::VectorXd(lp.x0), Eigen::MatrixXd(lp.p0));
+  ukfd.reset(Eigen::VectorXd(lp.x0), Eigen::MatrixXd(lp.p0));
+  EXPECT_DOUBLE_EQ(ukfd.weight_mean(0), ukf6.weight_mean(0));
+  EXPECT_DOUBLE_EQ(ukfd.gamma(), ukf6.gamma());
+  Vec6 truth = lp.x0;
+  double worst_x = 0.0, worst_p = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    truth = lp.phi * truth;
+    MeasVec y(3);
+    for (int i = 0; i < 3; ++i) y(i) = truth(i) + lp.sigma * noise.gauss();
+    ekf6.predict(lp.phi, lp.qk);
+    ekfd.predict(Eigen::MatrixXd(lp.phi), Eigen::MatrixXd(lp.qk));
+    ASSERT_TRUE(ukf6.predict([&](const Vec6& x) { return Vec6(lp.phi * x); }, lp.qk));
+    ASSERT_TRUE(ukfd.predict([&](const Eigen::VectorXd& x) { return Eigen::VectorXd(lp.phi * x); },
+                             Eigen::MatrixXd(lp.qk)));
+    ASSERT_TRUE(ekf6.update(LinearMeasurement<6>(y, lp.h, lp.r)).accepted);
+    ASSERT_TRUE(ukf6.update(LinearMeasurement<6>(y, lp.h, lp.r)).accepted);
+    const MeasJac<Eigen::Dynamic> hd = lp.h;
+    ASSERT_TRUE(ekfd.update(LinearMeasurement<Eigen::Dynamic>(y, hd, lp.r)).accepted);
+    ASSERT_TRUE(ukfd.update(LinearMeasurement<Eigen::Dynamic>(y, hd, lp.r)).accepted);
+    worst_x = std::max({worst_x, (ekfd.state() - Eigen::VectorXd(ekf6.state())).cwiseAbs().maxCoeff(),
+                        (ukfd.state() - Eigen::VectorXd(ukf6.state())).cwiseAbs().maxCoeff()});
+    worst_p = std::max({worst_p,
+                        (ekfd.covariance() - Eigen::MatrixXd(ekf6.covariance())).cwiseAbs().maxCoeff() /
+                            ekf6.covariance().cwiseAbs().maxCoeff(),
+                        (ukfd.covariance() - Eigen::MatrixXd(ukf6.covariance())).cwiseAbs().maxCoeff() /
+                            ukf6.covariance().cwiseAbs().maxCoeff()});
+  }
+  EXPECT_LT(worst_x, 1e-12);
+  EXPECT_LT(worst_p, 1e-12);
+}
+}  // namespace
+}  // namespace ffsim::fsw::nav
