@@ -67,10 +67,8 @@ class Ekf {
     }
     // K = P Hᵀ S⁻¹ (3.60), computed as (S⁻¹ H P)ᵀ with the Cholesky factor of S.
     const GainMat<N> k = llt.solve(hj * p_).transpose();
-    x_ += k * nu;  // (3.61), sign corrected (errata §9, L1464)
-    const StateMat<N> ikh = StateMat<N>::Identity(x_.size(), x_.size()) - k * hj;
-    const StateMat<N> p = ikh * p_ * ikh.transpose() + k * m.noise() * k.transpose();  // Joseph (3.62)
-    p_ = 0.5 * (p + p.transpose());
+    x_ += k * nu;                              // (3.61), sign corrected (errata §9, L1464)
+    p_ = joseph_update(p_, k, hj, m.noise());  // (3.62)
     return rep;
   }
 

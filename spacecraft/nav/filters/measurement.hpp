@@ -51,6 +51,16 @@ std::optional<RejectReason> input_problem(const Measurement<N>& m) {
   return std::nullopt;
 }
 
+// Joseph-form covariance update (I − KH) P (I − KH)ᵀ + K R Kᵀ ([Alfriend2010] (3.62)), symmetrised. The
+// product is associated as A = P − K(HP), then A − (AHᵀ)Kᵀ: the same matrix as forming I − KH, with O(n²m)
+// operations instead of O(n³) — what makes the joint formation filter (n = 22 for four spacecraft) cheap.
+template <int N>
+StateMat<N> joseph_update(const StateMat<N>& p, const GainMat<N>& k, const MeasJac<N>& h, const MeasMat& r) {
+  const StateMat<N> a = p - k * (h * p);
+  const StateMat<N> j = a - (a * h.transpose()) * k.transpose() + k * r * k.transpose();
+  return 0.5 * (j + j.transpose());
+}
+
 // y = H x + v: the linear-Gaussian case (AC-34) and any direct state observation.
 template <int N>
 class LinearMeasurement final : public Measurement<N> {

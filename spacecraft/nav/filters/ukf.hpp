@@ -189,10 +189,8 @@ class Ukf {
       const MeasVec e = ys.col(i) - ym - ht * (xs.col(i) - x_);
       rt += weight_cov(i) * e * e.transpose();
     }
-    x_ += k * nu;  // (3.79)
-    const StateMat<N> ikh = StateMat<N>::Identity(x_.size(), x_.size()) - k * ht;
-    const StateMat<N> p = ikh * p_used * ikh.transpose() + k * rt * k.transpose();  // = P⁻ − K P_yy Kᵀ (3.80)
-    p_ = 0.5 * (p + p.transpose());
+    x_ += k * nu;                           // (3.79)
+    p_ = joseph_update(p_used, k, ht, rt);  // = P⁻ − K P_yy Kᵀ (3.80)
     return rep;
   }
 
