@@ -112,7 +112,7 @@ struct Nav {
   FilterKind filter = FilterKind::ekf;
   PredictionModel prediction = PredictionModel::nonlinear_j2;
   Cooperative cooperative = Cooperative::automatic;
-  std::uint32_t cooperative_max_deputies = 4;  // the joint filter costs O((7 deputies)³) per update
+  std::uint32_t cooperative_max_deputies = 4;  // the joint filter's step costs grow as (7 deputies)³ and more
   double p0_pos_m = 10.0;                      // initial 1σ relative position per axis
   double p0_vel_mps = 0.05;                    // initial 1σ relative velocity per axis
   double p0_range_bias_m = 0.5;                // initial 1σ of the range-bias state

@@ -25,8 +25,9 @@
 // from its first differenced fix (P0 of nav.p0_*); a new instrument's bias from nav.p0_range_bias_m.
 // Chief change (issue 5 item 3): x_m/new = T (x_m/old − x_new/old) for every block and x_old/new = −T
 // x_new/old for a live old chief, an exact linear map A of the joint state, so P = A P Aᵀ with the true
-// cross-terms (the inflation still applies to the kinematic states, for the frame errors of T). Cost: O(n³)
-// per update (EKF Joseph form, UKF 2n + 1 sigma points); FlightCore uses it up to
+// cross-terms (the inflation still applies to the kinematic states, for the frame errors of T). Cost per
+// step, n = 7 D + 1: the prediction O(n³); each of the ~D² link updates O(n²) for the EKF (joseph_update),
+// O(n³) for the UKF (2n + 1 sigma points, a Cholesky each) — so FlightCore uses it up to
 // nav.cooperative_max_deputies deputies. Measurements are screened, gated and counted as in
 // RelativeNavigator. No logging, no I/O.
 #include <cstdint>
