@@ -12,6 +12,21 @@
 #include "astro/relative/ss_j2.hpp"
 
 namespace ffsim::fsw {
+
+std::string_view to_string(Mode m) {
+  switch (m) {
+    case Mode::standby:
+      return "standby";
+    case Mode::formation_keeping:
+      return "keep";
+    case Mode::reconfiguring:
+      return "reconfiguring";
+    case Mode::safe:
+      return "safe";
+  }
+  return "unknown";
+}
+
 namespace {
 nav::PredictionModel to_nav(scenario::PredictionModel m) {
   switch (m) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "astro/result.hpp"
@@ -22,6 +23,8 @@
 namespace ffsim::fsw {
 
 enum class Mode : std::uint8_t { standby = 0, formation_keeping = 1, reconfiguring = 2, safe = 3 };
+// "standby", "keep", "reconfiguring", "safe" (the words of the ground's mode_name and the console).
+std::string_view to_string(Mode m);
 
 struct OwnSensors {
   nav::GnssFix gnss;                          // own raw fix at t_k

@@ -319,9 +319,8 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
       spdlog::error("flight software failed k={}: {}", k, out.error().message);
       return end.code = 1;
     }
-    static constexpr const char* kModeNames[] = {"standby", "keep", "reconfiguring", "safe"};
     for (const auto& c : effective) {
-      std::string how = fmt::format("mode {} from step {}", kModeNames[static_cast<int>(core.mode())], k);
+      std::string how = fmt::format("mode {} from step {}", to_string(core.mode()), k);
       if (c.effective_step() < k) how += fmt::format(" (late: effective step was {})", c.effective_step());
       send_ack(c, k, ffsim::ACK_COMPLETED, how);
     }

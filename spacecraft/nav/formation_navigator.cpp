@@ -95,10 +95,10 @@ void FormationNavigator::reset(std::uint32_t chief_id) {
 
 bool FormationNavigator::initialized() const { return started_ && block_of(self_id_) >= 0; }
 
-JointVec FormationNavigator::x() const {
+const JointVec& FormationNavigator::x() const {
   return cfg_.filter == FilterKind::ekf ? ekf_.state() : ukf_.state();
 }
-JointMat FormationNavigator::p() const {
+const JointMat& FormationNavigator::p() const {
   return cfg_.filter == FilterKind::ekf ? ekf_.covariance() : ukf_.covariance();
 }
 void FormationNavigator::set(const JointVec& x, const JointMat& p) {
@@ -316,14 +316,19 @@ FuseSummary FormationNavigator::fuse_peer_step(const FormationStepInputs& in) {
   for (const auto& m : in.peers)
     for (const auto& link : m.links) fuse_link(m.id, link, s);
 
-  // The burns of t_(k−1)⁺, after the measurements taken before them.
-  JointVec xs = x();
-  add_velocity(self_id_, pending_own_dv_, xs);
-  for (const auto& m : in.peers)
-    if (m.burn_dv_lvlh_mps.allFinite() && m.burn_dv_lvlh_mps.squaredNorm() > 0.0)
-      add_velocity(m.id, m.burn_dv_lvlh_mps, xs);
+  // The burns of t_(k−1)⁺, after the measurements taken before them (the state is reset only if there was
+  // one).
+  const auto burned = [](const Vec3& dv) { return dv.allFinite() && dv.squaredNorm() > 0.0; };
+  bool any = burned(pending_own_dv_);
+  for (const auto& m : in.peers) any = any || burned(m.burn_dv_lvlh_mps);
+  if (any) {
+    JointVec xs = x();
+    if (burned(pending_own_dv_)) add_velocity(self_id_, pending_own_dv_, xs);
+    for (const auto& m : in.peers)
+      if (burned(m.burn_dv_lvlh_mps)) add_velocity(m.id, m.burn_dv_lvlh_mps, xs);
+    set(xs, p());
+  }
   pending_own_dv_.setZero();
-  set(xs, p());
   return s;
 }
 

@@ -92,8 +92,8 @@ class FormationNavigator {
   RelativeNavDiagnostics diagnostics() const;
 
  private:
-  JointVec x() const;
-  JointMat p() const;
+  const JointVec& x() const;
+  const JointMat& p() const;
   void set(const JointVec& x, const JointMat& p);
   UpdateReport update(const Measurement<Eigen::Dynamic>& m);
   int block_of(std::uint32_t id) const;  // first state index of id's block, −1 if none

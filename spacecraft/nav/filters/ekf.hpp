@@ -30,7 +30,7 @@ class Ekf {
 
   void reset(const StateVec<N>& x0, const StateMat<N>& p0) {
     x_ = x0;
-    p_ = 0.5 * (p0 + p0.transpose());
+    p_ = (0.5 * (p0 + p0.transpose())).eval();  // eval: p0 may be p_ itself
   }
   const StateVec<N>& state() const { return x_; }
   const StateMat<N>& covariance() const { return p_; }

@@ -72,7 +72,7 @@ class Ukf {
   void reset(const StateVec<N>& x0, const StateMat<N>& p0) {
     const bool resized = x0.size() != x_.size();
     x_ = x0;
-    p_ = 0.5 * (p0 + p0.transpose());
+    p_ = (0.5 * (p0 + p0.transpose())).eval();  // eval: p0 may be p_ itself
     if (resized) set_params(params_);
   }
   const StateVec<N>& state() const { return x_; }
