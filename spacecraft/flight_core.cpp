@@ -66,11 +66,27 @@ FlightCore::FlightCore(const scenario::FlightSoftwareConfig& cfg)
           false,
           earth_}),
       ledger_(cfg.mass_kg, cfg.isp_s) {
-  const std::size_t deputies = cfg.member_ids.empty() ? 0 : cfg.member_ids.size() - 1;
-  const bool cooperative = cfg.nav.cooperative == scenario::Cooperative::on ||
-                           (cfg.nav.cooperative == scenario::Cooperative::automatic &&
-                            deputies <= cfg.nav.cooperative_max_deputies);
-  if (cooperative) formation_.emplace(relative_config(), cfg.sc_id, cfg.initial_chief_id);
+  if (scenario::joint_filter_runs(cfg.nav, deputies()))
+    formation_.emplace(relative_config(), cfg.sc_id, cfg.initial_chief_id);
+}
+
+std::size_t FlightCore::deputies() const { return cfg_.member_ids.empty() ? 0 : cfg_.member_ids.size() - 1; }
+
+PeerData FlightCore::peer_data() const {
+  return scenario::reads_every_peer(cfg_.nav, deputies()) ? PeerData::every_peer : PeerData::chief_only;
+}
+
+std::vector<std::uint32_t> peers_to_wait_for(PeerData need, std::uint32_t self,
+                                             std::span<const std::uint32_t> live_ids, std::uint32_t chief_id,
+                                             std::uint32_t previous_chief_id) {
+  std::vector<std::uint32_t> out;
+  for (const auto id : live_ids) {
+    if (id == self) continue;
+    const bool wanted =
+        need == PeerData::every_peer || (chief_id != self && (id == chief_id || id == previous_chief_id));
+    if (wanted) out.push_back(id);
+  }
+  return out;
 }
 
 bool FlightCore::relative_ready() const {
@@ -349,6 +365,7 @@ Result<StepOutputs> FlightCore::step(const StepInputs& in) {
       std::vector<nav::PartnerEstimate> partners;
       std::vector<nav::RangeObservation> to_self;
       for (const auto& p : in.peers) {
+        if (p.sc_id != in.chief_id && !cfg_.nav.partner_links) continue;  // the chief's data only
         if (p.sc_id != in.chief_id && p.rel_valid && p.chief_id == in.chief_id) {
           partners.push_back({p.sc_id, p.t_s, p.rel_lvlh, p.rel_cov});
         }

@@ -66,13 +66,23 @@ struct StepInputs {
   std::uint64_t k = 0;
   double t_s = 0.0;
   OwnSensors own;
-  std::span<const PeerReport> peers;  // live peers' step-(k−1) reports; empty at k = 0
+  std::span<const PeerReport> peers;  // the live peers' step-(k−1) reports it needs (PeerData); none at k = 0
   std::uint32_t chief_id = 0;
   std::uint32_t chief_epoch = 0;
   Guidance guidance;
   std::optional<Mode> commanded_mode;  // a ground Command effective at this step (safe, keep, standby)
   bool safe_mode_commanded = false;    // dropped by the world: safe, whatever was commanded
 };
+
+// Whose NavState(k−1) a step needs (DESIGN §4): the joint filter and the partner-link rule fuse every peer's;
+// the per-deputy filter otherwise fuses only the chief's (and at a chief change the old chief's as well).
+enum class PeerData { every_peer, chief_only };
+
+// The peers to wait for at step k > 0: live ones, never ourselves. With chief_only a deputy waits for the
+// chief in force and, at a chief change, the previous chief; the chief waits for nobody (it needs no peer).
+std::vector<std::uint32_t> peers_to_wait_for(PeerData need, std::uint32_t self,
+                                             std::span<const std::uint32_t> live_ids, std::uint32_t chief_id,
+                                             std::uint32_t previous_chief_id);
 
 struct Health {
   Mode mode = Mode::standby;
@@ -108,9 +118,11 @@ class FlightCore {
   std::uint32_t sc_id() const { return cfg_.sc_id; }
   std::uint32_t relative_cold_starts() const { return cold_starts_; }
   Mode mode() const { return mode_; }
+  PeerData peer_data() const;
 
  private:
   nav::RelativeNavConfig relative_config() const;
+  std::size_t deputies() const;
   std::optional<astro::Vec3> control(const StepInputs& in, const PeerReport* chief,
                                      const astro::Vec6& rel_at_chief_t);
   std::optional<astro::Vec3> lqr_control(const StepInputs& in, const PeerReport* chief);

@@ -101,8 +101,13 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
         }
       },
       bus::EndpointOptions::for_spacecraft(self));
-  // Peers' NavState, read in their partitions (sc/<peer>): our own sample never comes back to us (a
-  // self-match cost a delivery per step, measured in bench/lockstep). No peers, no reader.
+  // Peers' NavState (DESIGN §4). Every peer's (PeerData::every_peer), read in their partitions sc/<peer>, so
+  // our own sample never comes back to us (a self-match cost a delivery per step, measured in
+  // bench/lockstep); or only the chief's (chief_only), read in sc/chief, where the chief in force writes: N −
+  // 1 deliveries a step instead of N(N − 1). There our own samples, while we are the chief, do come back, and
+  // are dropped.
+  const PeerData peer_data = core.peer_data();
+  const bool chief_only = peer_data == PeerData::chief_only;
   std::vector<std::uint32_t> peer_ids;
   for (const auto id : cfg.member_ids)
     if (id != self) peer_ids.push_back(id);
@@ -112,11 +117,12 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     nav_reader.emplace(
         participant, bus::topic::nav,
         [&](const ffsim::NavState& n, const bus::SampleOrigin& origin) {
-          // Our own samples never reach this reader, so one naming us is foreign too.
-          if (n.sc_id() == self || !bus::spoken_by(origin, "sc", n.sc_id())) return void(++foreign);
+          if (!bus::spoken_by(origin, "sc", n.sc_id())) return void(++foreign);
+          if (n.sc_id() == self) return;  // ours, back from sc/chief
           navs.put(n.sc_id(), n.step(), n);
         },
-        bus::EndpointOptions{bus::spacecraft_partitions(peer_ids), std::nullopt});
+        bus::EndpointOptions{chief_only ? bus::chief_partition : bus::spacecraft_partitions(peer_ids),
+                             std::nullopt});
   }
   std::mutex decisions_mutex;
   std::map<std::uint32_t, ffsim::ChiefAssignment> chiefs;      // by epoch
@@ -174,20 +180,32 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
       participant, bus::topic::playback_maneuver, cfg.recorder_max_steps, cfg.recorder_max_steps / 4);
   bus::Writer<ffsim::NavState> nav_writer(participant, bus::topic::nav,
                                           bus::EndpointOptions::for_spacecraft(self));
+  // chief_only: our NavState while we are the chief, in sc/chief (the ground reads sc/* and so both).
+  std::optional<bus::Writer<ffsim::NavState>> chief_nav_writer;
+  if (chief_only && !peer_ids.empty())
+    chief_nav_writer.emplace(participant, bus::topic::nav,
+                             bus::EndpointOptions{bus::chief_partition, std::nullopt});
   bus::Writer<ffsim::Housekeeping> hk_writer(participant, bus::topic::housekeeping);
   bus::Writer<ffsim::ManeuverReport> maneuver_writer(participant, bus::topic::maneuver);
   bus::Writer<ffsim::Actuation> actuation_writer(participant, bus::topic::actuation);
   bus::Writer<ffsim::Ready> ready_writer(participant, bus::topic::ready);
 
   // A Ready must not go out before every peer has matched (a lost step-0 sample): the nav reader needs every
-  // peer's writer, the nav writer every peer's reader and the ground's.
+  // peer's writer, the nav writer every peer's reader and the ground's. In chief_only, anyone may become the
+  // chief: every spacecraft's sc/chief writer and reader match each other, ours included.
   const int peers = static_cast<int>(peer_ids.size());
   const int ground = o.expect_ground ? 1 : 0;
+  const int self_match = chief_only && peers > 0 ? 1 : 0;
   std::vector<bus::MatchRequirement> req = {
       {"reader ffsim/sim/sensors", [&] { return sensor_reader.matched(); }, 1},
       {"writer ffsim/sim/actuation", [&] { return actuation_writer.matched(); }, 1},
-      {"reader ffsim/formation/nav", [&] { return nav_reader ? nav_reader->matched() : 0; }, peers},
-      {"writer ffsim/formation/nav", [&] { return nav_writer.matched(); }, peers + ground},
+      {"reader ffsim/formation/nav", [&] { return nav_reader ? nav_reader->matched() : 0; },
+       peers + self_match},
+      {"writer ffsim/formation/nav", [&] { return nav_writer.matched(); },
+       chief_only ? ground : peers + ground},
+      {"writer ffsim/formation/nav (sc/chief)",
+       [&] { return chief_nav_writer ? chief_nav_writer->matched() : 0; },
+       chief_nav_writer ? peers + self_match + ground : 0},
       {"writer ffsim/tm/housekeeping", [&] { return hk_writer.matched(); }, ground},
       {"reader ffsim/ground/chief", [&] { return chief_reader.matched(); }, ground},
       {"reader ffsim/ground/command", [&] { return command_reader.matched(); }, ground},
@@ -208,6 +226,8 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
   } end{o};
 
   std::uint64_t k = 0;
+  std::uint32_t previous_chief = 0;         // the chief in force at step k − 1
+  std::optional<ffsim::NavState> last_nav;  // chief_only: our NavState(k − 1), republished if we become chief
   for (; k < cfg.steps && !stop; ++k) {
     const std::uint32_t self_id[] = {self};
     auto got_frame = frames.wait_for_all(self_id, k, Clock::now() + 3 * member_timeout,
@@ -241,18 +261,22 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
+    const std::uint32_t chief_id = frame.chief_epoch() != 0 ? chief.chief_id() : frame.chief_id();
+    // chief_only: a new chief's NavState(k−1) went to the ground alone; the deputies re-reference from it
+    // (FlightCore::change_chief), so it goes out again, unchanged, in sc/chief.
+    if (chief_nav_writer && chief_id == self && previous_chief != self && last_nav)
+      chief_nav_writer->write(*last_nav);
     // Peers' reports of step k−1, from peers in the live set only; none at k = 0.
     std::vector<PeerReport> reports;
     if (k > 0) {
-      std::vector<std::uint32_t> live_peers;
-      for (auto id : frame.live_ids())
-        if (id != self) live_peers.push_back(id);
-      const auto got = navs.wait_for_all(live_peers, k - 1, Clock::now() + member_timeout);
+      const auto wait_for = peers_to_wait_for(peer_data, self, frame.live_ids(), chief_id, previous_chief);
+      const auto got = navs.wait_for_all(wait_for, k - 1, Clock::now() + member_timeout);
       if (!got.missing.empty())
         spdlog::warn("peer data of k={} missing from {} peers", k - 1, got.missing.size());
       for (const auto& [id, n] : got.samples) reports.push_back(peer_report(n));
       navs.drop_before(k - 1);
     }
+    previous_chief = chief_id;
     StepInputs in;
     in.k = k;
     in.t_s = frame.t();
@@ -261,7 +285,7 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
       in.own.ranges.push_back({r.to_id(), r.valid(), r.valid(), r.range_m(), r.range_rate_mps()});
     }
     in.peers = reports;
-    in.chief_id = frame.chief_epoch() != 0 ? chief.chief_id() : frame.chief_id();
+    in.chief_id = chief_id;
     in.chief_epoch = frame.chief_epoch();
     if (slot) {
       in.guidance.version = slot->version();
@@ -350,8 +374,9 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     put_cov(ns.rel_cov(), out->nav.rel_cov);
     ns.range_bias_m(out->nav.range_bias_m);
     put3(ns.burn_dv_lvlh_mps(), out->burn ? out->burn->dv_lvlh_mps : astro::Vec3::Zero());
-    nav_writer.write(ns);
+    (chief_nav_writer && chief_id == self ? *chief_nav_writer : nav_writer).write(ns);
     playback_nav.keep(ns, k);
+    if (chief_nav_writer) last_nav = std::move(ns);
     const auto& h = out->health;
     ffsim::Housekeeping hk;
     hk.sc_id(self);
@@ -408,13 +433,15 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
   // Our last samples must be delivered before the participant goes: the world's last Actuation, the peers'
   // last NavState, and the telemetry of a ground that may lag behind the lockstep.
   const auto ack_timeout = std::chrono::duration_cast<std::chrono::milliseconds>(member_timeout);
-  const bool acked =
-      actuation_writer.wait_for_acknowledgments(ack_timeout) &&
-      nav_writer.wait_for_acknowledgments(ack_timeout) && hk_writer.wait_for_acknowledgments(ack_timeout) &&
-      maneuver_writer.wait_for_acknowledgments(ack_timeout) &&
-      ack_writer.wait_for_acknowledgments(ack_timeout) && playback_hk.wait_for_acknowledgments(ack_timeout) &&
-      playback_nav.wait_for_acknowledgments(ack_timeout) &&
-      playback_maneuver.wait_for_acknowledgments(ack_timeout);
+  const bool acked = actuation_writer.wait_for_acknowledgments(ack_timeout) &&
+                     nav_writer.wait_for_acknowledgments(ack_timeout) &&
+                     (!chief_nav_writer || chief_nav_writer->wait_for_acknowledgments(ack_timeout)) &&
+                     hk_writer.wait_for_acknowledgments(ack_timeout) &&
+                     maneuver_writer.wait_for_acknowledgments(ack_timeout) &&
+                     ack_writer.wait_for_acknowledgments(ack_timeout) &&
+                     playback_hk.wait_for_acknowledgments(ack_timeout) &&
+                     playback_nav.wait_for_acknowledgments(ack_timeout) &&
+                     playback_maneuver.wait_for_acknowledgments(ack_timeout);
   if (!acked) spdlog::warn("telemetry not acknowledged by every reader before exit");
   if (foreign > 0) spdlog::warn("foreign samples rejected count={}", foreign.load());
   return end.code = stop ? 1 : 0;

@@ -17,6 +17,7 @@
 
 #include "services/bus/error.hpp"
 #include "services/launcher/cli.hpp"
+#include "services/scenario/scenario.hpp"
 
 namespace ffsim::bench {
 namespace {
@@ -83,17 +84,14 @@ class Db {
   sqlite3* db_ = nullptr;
 };
 
-std::uint64_t int_at(const YAML::Node& doc, const char* section, const char* key, std::uint64_t fallback) {
-  if (doc[section] && doc[section][key]) return doc[section][key].as<std::uint64_t>();
-  return fallback;
-}
-
 // Samples written over the run, per topic. Measured where the archive keeps one row per sample; SensorFrame
 // and Actuation (never archived) from the archived live set of every step, one each per live spacecraft;
 // GroundStep, ArchiveWatermark and Ready from the protocol (README: decision and commit periods).
-std::vector<TopicCount> count_samples(const std::string& archive, std::uint32_t n, std::uint64_t steps,
-                                      std::uint64_t decision_period, std::uint64_t commit_period,
-                                      std::uint64_t& archived_steps) {
+// NavState goes to every peer and the ground, or (the deputies read only the chief's, DESIGN §4) the
+// chief's to every peer and the ground and a deputy's to the ground alone.
+std::vector<TopicCount> count_samples(const std::string& archive, std::uint32_t n, bool every_peer,
+                                      std::uint64_t steps, std::uint64_t decision_period,
+                                      std::uint64_t commit_period, std::uint64_t& archived_steps) {
   Db db(archive);
   archived_steps = static_cast<std::uint64_t>(db.scalar("SELECT COUNT(*) FROM step_status"));
   const double live = db.scalar("SELECT COALESCE(SUM(json_array_length(live_ids)), 0) FROM step_status");
@@ -105,8 +103,15 @@ std::vector<TopicCount> count_samples(const std::string& archive, std::uint32_t 
                "measured: steps of truth_state (one TruthFrame per step)"});
   t.push_back({"ffsim/sim/step_status", "world", static_cast<double>(archived_steps), ni + 1,
                measured("step_status")});
-  t.push_back({"ffsim/formation/nav", "spacecraft", db.scalar("SELECT COUNT(*) FROM nav_state"), ni,
-               measured("nav_state")});
+  const double nav_rows = db.scalar("SELECT COUNT(*) FROM nav_state");
+  const double chief_rows = db.scalar(
+      "SELECT COUNT(*) FROM nav_state n JOIN housekeeping h ON h.sc_id = n.sc_id AND h.step = n.step "
+      "WHERE h.role = 1");
+  t.push_back({"ffsim/formation/nav (chief)", "spacecraft", chief_rows, ni,
+               "measured: rows of nav_state whose housekeeping row has role chief"});
+  t.push_back({"ffsim/formation/nav (deputies)", "spacecraft", nav_rows - chief_rows, every_peer ? ni : 1,
+               every_peer ? "measured: the other rows of nav_state (every peer reads them)"
+                          : "measured: the other rows of nav_state (the ground alone reads them)"});
   t.push_back({"ffsim/tm/housekeeping", "spacecraft", db.scalar("SELECT COUNT(*) FROM housekeeping"), 1,
                measured("housekeeping")});
   t.push_back({"ffsim/tm/maneuver", "spacecraft", db.scalar("SELECT COUNT(*) FROM maneuver"), 1,
@@ -183,9 +188,11 @@ FullResult measure_full_system(const FullRun& run) {
   const auto scenario = (dir / fmt::format("lockstep-{}.yaml", run.spacecraft)).string();
   r.dt_s = write_scenario(run.base_scenario, run.spacecraft, scenario);
   r.run_steps = run.window_steps + run.tail_steps;
-  const YAML::Node doc = YAML::LoadFile(scenario);
-  const auto decision_period = int_at(doc, "ground", "decision_period_steps", 60);
-  const auto commit_period = int_at(doc, "recorder", "commit_period_steps", 60);
+  const auto resolved = scenario::load_scenario(scenario);
+  if (!resolved) throw InputError(resolved.error().message);
+  const std::uint64_t decision_period = resolved->ground.decision_period_steps;
+  const std::uint64_t commit_period = resolved->recorder.commit_period_steps;
+  const bool every_peer = scenario::reads_every_peer(resolved->nav, resolved->spacecraft.size() - 1);
   const fs::path runs = dir / "runs";
   fs::create_directories(runs);
 
@@ -276,8 +283,8 @@ FullResult measure_full_system(const FullRun& run) {
   const std::size_t li = r.m.names.size();
   if (marks.front().cpu_s[li] && marks.back().cpu_s[li])
     r.launcher_cpu_s = *marks.back().cpu_s[li] - *marks.front().cpu_s[li];
-  r.topics =
-      count_samples(archive, run.spacecraft, r.run_steps, decision_period, commit_period, r.archived_steps);
+  r.topics = count_samples(archive, run.spacecraft, every_peer, r.run_steps, decision_period, commit_period,
+                           r.archived_steps);
   if (r.archived_steps != r.run_steps)
     spdlog::warn("N={}: archive holds {} steps of {}", run.spacecraft, r.archived_steps, r.run_steps);
   return r;

@@ -67,8 +67,9 @@ inline constexpr std::array<TopicRow, 21> kTopics{{
     {topic::truth, "ffsim::TruthFrame", "", QosRow::lockstep, QosRow::lockstep, PartitionRule::none, "world",
      "ground (never flight software)"},
     {topic::nav, "ffsim::NavState", "sc_id", QosRow::lockstep, QosRow::lockstep,
-     PartitionRule::per_spacecraft, "spacecraft (in its partition sc/<id>)",
-     "peers (their partitions: never our own sample), ground (sc/*)"},
+     PartitionRule::per_spacecraft,
+     "spacecraft (in its partition sc/<id>; the chief in sc/chief when chief-only)",
+     "peers (their partitions, or sc/chief: DESIGN §4), ground (sc/*)"},
     {topic::housekeeping, "ffsim::Housekeeping", "sc_id", QosRow::state, QosRow::state, PartitionRule::none,
      "spacecraft", "ground, console"},
     {topic::maneuver, "ffsim::ManeuverReport", "sc_id", QosRow::state, QosRow::state, PartitionRule::none,
@@ -104,6 +105,9 @@ std::optional<TopicRow> find_topic(std::string_view name);
 
 // Partition name of a spacecraft: sc/<id>.
 std::string spacecraft_partition(std::uint32_t sc_id);
+// Where the chief in force writes its NavState when the deputies read only the chief's (DESIGN §3, §4);
+// inside sc/*, so what reads every spacecraft's partition reads it too.
+inline constexpr const char* chief_partition = "sc/chief";
 
 // An endpoint's partitions are one string, names separated by commas ("sc/2,sc/3"; "" = the default
 // partition): a spacecraft reads its peers' NavState in their partitions, so never its own sample.

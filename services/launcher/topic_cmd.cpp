@@ -38,7 +38,7 @@ struct EchoOptions {
   bool json = false;
   int count = 0;         // 0: until interrupted or timeout
   double timeout_s = 0;  // 0: none
-  int sc_id = -1;        // per-spacecraft topics: only this spacecraft (default: every partition sc/*)
+  int sc_id = -1;  // per-spacecraft topics: only this spacecraft's samples (default: every partition sc/*)
 };
 
 bus::ParticipantOptions tool_participant(const DdsOptions& dds, std::uint32_t id_hint) {
@@ -85,13 +85,17 @@ int echo_typed(const EchoOptions& o, const bus::TopicRow& row) {
   std::atomic<int> printed{0};
   bus::EndpointOptions eo;
   if (row.partition == bus::PartitionRule::per_spacecraft) {
-    eo.partition = o.sc_id >= 0 ? bus::spacecraft_partition(static_cast<std::uint32_t>(o.sc_id)) : "sc/*";
+    // A spacecraft's NavState may be in sc/chief while it is the chief (DESIGN §4): read there too, by key.
+    eo.partition = o.sc_id >= 0 ? bus::spacecraft_partition(static_cast<std::uint32_t>(o.sc_id)) + "," +
+                                      bus::chief_partition
+                                : "sc/*";
   }
   bus::Reader<T> reader(
       participant, row.name,
       [&](const T& sample, const bus::SampleOrigin& origin) {
         if (o.count > 0 && printed.load() >= o.count) return;
         auto j = reflect::to_json(sample);
+        if (o.sc_id >= 0 && j.contains("sc_id") && j["sc_id"] != o.sc_id) return;  // another chief's
         std::lock_guard lock(out_mutex);
         if (o.json) {
           std::cout << j.dump() << '\n';
@@ -157,7 +161,8 @@ void add_topic_command(CLI::App& app) {
   e->add_option("--count", echo.count, "stop after N samples (exit 1 if fewer arrive before --timeout)")
       ->check(CLI::NonNegativeNumber);
   e->add_option("--timeout", echo.timeout_s, "stop after S seconds")->check(CLI::NonNegativeNumber);
-  e->add_option("--sc", echo.sc_id, "per-spacecraft topics: only partition sc/<id>")
+  e->add_option("--sc", echo.sc_id,
+                "per-spacecraft topics: only spacecraft <id> (partition sc/<id>, and sc/chief by key)")
       ->check(CLI::NonNegativeNumber);
   set_runner(e, [] {
     g_stop = &install_stop_signals();

@@ -113,9 +113,13 @@ struct Nav {
   PredictionModel prediction = PredictionModel::nonlinear_j2;
   Cooperative cooperative = Cooperative::automatic;
   std::uint32_t cooperative_max_deputies = 4;  // the joint filter's step costs grow as (7 deputies)³ and more
-  double p0_pos_m = 10.0;                      // initial 1σ relative position per axis
-  double p0_vel_mps = 0.05;                    // initial 1σ relative velocity per axis
-  double p0_range_bias_m = 0.5;                // initial 1σ of the range-bias state
+  // Per-deputy filter only: also fuse the non-chief partners' links from their published estimates (the
+  // partner-link rule, DESIGN §5). It needs every peer's NavState each step, N(N − 1) deliveries instead of
+  // the chief's N − 1, for ~4 % of 3D accuracy at N = 8 (measured, DESIGN §5): off by default.
+  bool partner_links = false;
+  double p0_pos_m = 10.0;        // initial 1σ relative position per axis
+  double p0_vel_mps = 0.05;      // initial 1σ relative velocity per axis
+  double p0_range_bias_m = 0.5;  // initial 1σ of the range-bias state
   // Unmodelled differential acceleration, 1σ per axis, as a Gauss–Markov process of correlation time τ: the
   // filter's white-noise PSD is its zero-frequency value q = 2σ²τ (m²/s³). The default suits the nonlinear-J2
   // model and identical spacecraft a few km apart: what it leaves out (J3–J6, drag) differs across 500 m by
@@ -227,6 +231,12 @@ Result<Scenario> load_scenario(const std::string& path, const std::vector<std::s
 // The same from text (tests; source_name is used in messages).
 Result<Scenario> load_scenario_text(const std::string& yaml_text, const std::string& source_name,
                                     const std::vector<std::string>& set_overrides = {});
+
+// The joint formation filter runs: nav.cooperative on, or auto with at most cooperative_max_deputies.
+bool joint_filter_runs(const Nav& nav, std::size_t deputies);
+// Every spacecraft reads every peer's NavState each step (the joint filter, or nav.partner_links); otherwise
+// the deputies read only the chief's (DESIGN §4).
+bool reads_every_peer(const Nav& nav, std::size_t deputies);
 
 // ---- what ONE spacecraft process may know ----------------------------------------------------------------
 // Its own id and hardware, the nav/control settings, time base, lockstep timeout and its designed slot about

@@ -90,6 +90,14 @@ const char* to_string(FuelBalancing f) { return detail::name_of(detail::fuel_bal
 const char* to_string(EventKind k) { return detail::name_of(detail::event_kind_names(), k); }
 const char* to_string(astro::force::DragModel d) { return detail::name_of(detail::drag_names(), d); }
 
+bool joint_filter_runs(const Nav& nav, std::size_t deputies) {
+  return nav.cooperative == Cooperative::on ||
+         (nav.cooperative == Cooperative::automatic && deputies <= nav.cooperative_max_deputies);
+}
+bool reads_every_peer(const Nav& nav, std::size_t deputies) {
+  return joint_filter_runs(nav, deputies) || nav.partner_links;
+}
+
 }  // namespace ffsim::scenario
 
 namespace ffsim::scenario::detail {
@@ -124,6 +132,7 @@ void read_nav(MapReader& parent, const std::string& key, Nav& out) {
   n.enumeration("prediction", out.prediction, prediction_names());
   n.enumeration("cooperative", out.cooperative, cooperative_names());
   n.uint32("cooperative_max_deputies", out.cooperative_max_deputies, 1, 64);
+  n.boolean("partner_links", out.partner_links);
   n.number("p0_pos_m", out.p0_pos_m, Range::positive());
   n.number("p0_vel_mps", out.p0_vel_mps, Range::positive());
   n.number("p0_range_bias_m", out.p0_range_bias_m, Range::positive());
@@ -189,6 +198,7 @@ void emit_nav(YAML::Emitter& e, const Nav& n) {
   kv(e, "prediction", to_string(n.prediction));
   kv(e, "cooperative", to_string(n.cooperative));
   kv(e, "cooperative_max_deputies", n.cooperative_max_deputies);
+  kv(e, "partner_links", n.partner_links);
   kv(e, "p0_pos_m", n.p0_pos_m);
   kv(e, "p0_vel_mps", n.p0_vel_mps);
   kv(e, "p0_range_bias_m", n.p0_range_bias_m);

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -281,15 +282,48 @@ TEST(Run, ScriptedEventsTakeEffectAndAreArchived) {
   EXPECT_NEAR(after / na, 1.7, 0.05);
 }
 
+namespace {
+// After a chief change effective at step E of a 400-step run, every spacecraft but the new chief estimates
+// itself relative to the new chief at every step from E (re-referenced: σ stays at the re-referenced level,
+// far below the cold-start P0 of 10 m per axis), and its range to the new chief at the end is right.
+void expect_rereferenced(const Archive& a, int new_chief, std::int64_t effective,
+                         const std::vector<int>& ids) {
+  for (int id : ids) {
+    const std::string sc = std::to_string(id), e = std::to_string(effective);
+    EXPECT_EQ(count(a, "SELECT COUNT(*) FROM nav_state WHERE sc_id = " + sc + " AND step >= " + e +
+                           " AND rel_valid = 1 AND chief_id = " + std::to_string(new_chief)),
+              400 - effective)
+        << "sc " << id << " estimates relative to the new chief at every step from E";
+    const auto sigma =
+        a.query("SELECT nav_sigma_pos_m FROM housekeeping WHERE sc_id = " + sc + " AND step = " + e, 1);
+    ASSERT_EQ(sigma.rows.size(), 1u);
+    EXPECT_LT(std::stod(sigma.rows[0][0]), 5.0) << "sc " << id << ": re-referenced, not restarted (P0 17 m)";
+  }
+  // The relative estimates about the new chief are right (truth in the new chief's LVLH).
+  const auto end = a.query(
+      "SELECT n.sc_id, n.rel_pos_lvlh_x_m, n.rel_pos_lvlh_y_m, n.rel_pos_lvlh_z_m, "
+      "d.pos_eci_x_m - c.pos_eci_x_m, d.pos_eci_y_m - c.pos_eci_y_m, "
+      "d.pos_eci_z_m - c.pos_eci_z_m FROM nav_state n "
+      "JOIN truth_state d ON d.sc_id = n.sc_id AND d.step = n.step "
+      "JOIN truth_state c ON c.sc_id = n.chief_id AND c.step = n.step "
+      "WHERE n.step = 399 AND n.rel_valid = 1",
+      0);
+  EXPECT_EQ(end.rows.size(), ids.size());
+  for (const auto& row : end.rows) {
+    const double est = std::hypot(std::stod(row[1]), std::stod(row[2]), std::stod(row[3]));
+    const double tru = std::hypot(std::stod(row[4]), std::stod(row[5]), std::stod(row[6]));
+    EXPECT_NEAR(est, tru, 1.0) << "sc " << row[0] << ": range to the new chief, estimate vs truth";
+  }
+}
+
 // The chief SIGKILLed mid-run (issue 6 / issue 5 item 3): the ground assigns a new chief within one decision
 // period of the drop (reason "chief lost", effective the step after the decision); the deputies re-reference
-// (their relative estimates continue, about the new chief, with no cold start: σ stays at the re-referenced
-// level, far below the cold-start P0 of 10 m per axis), and the archive records the drop and the assignment.
-TEST(Run, ChiefLostIsReplacedAndTheDeputiesReReference) {
+// with no cold start, and the archive records the drop and the assignment. `sets`: the navigation under test.
+void expect_chief_lost_is_replaced(const std::string& sets) {
   Tmp tmp;
   const auto scenario = demo_with_events(tmp.dir, "  - {step: 100, kind: kill_spacecraft, sc_id: 1}\n");
   const auto archive = tmp.dir / "c.db";
-  const auto r = run_ffsim("run " + scenario.string() + " --set duration_s=400 --runs-dir " +
+  const auto r = run_ffsim("run " + scenario.string() + " --set duration_s=400 " + sets + " --runs-dir " +
                                (tmp.dir / "runs").string() + " --archive " + archive.string(),
                            tmp.dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -312,33 +346,48 @@ TEST(Run, ChiefLostIsReplacedAndTheDeputiesReReference) {
   EXPECT_EQ(count(a, "SELECT COUNT(*) FROM housekeeping WHERE sc_id = " + std::to_string(new_chief) +
                          " AND step >= " + std::to_string(effective) + " AND role = 1"),
             400 - effective);
-  for (int id : {2, 3, 4}) {
-    if (id == new_chief) continue;
-    const std::string sc = std::to_string(id), e = std::to_string(effective);
-    EXPECT_EQ(count(a, "SELECT COUNT(*) FROM nav_state WHERE sc_id = " + sc + " AND step >= " + e +
-                           " AND rel_valid = 1 AND chief_id = " + std::to_string(new_chief)),
-              400 - effective)
-        << "sc " << id << " estimates relative to the new chief at every step from E";
-    const auto sigma =
-        a.query("SELECT nav_sigma_pos_m FROM housekeeping WHERE sc_id = " + sc + " AND step = " + e, 1);
-    ASSERT_EQ(sigma.rows.size(), 1u);
-    EXPECT_LT(std::stod(sigma.rows[0][0]), 5.0) << "sc " << id << ": re-referenced, not restarted (P0 17 m)";
-  }
-  // And the relative estimates about the new chief are right (truth in the new chief's LVLH).
-  const auto end = a.query(
-      "SELECT n.sc_id, n.rel_pos_lvlh_x_m, n.rel_pos_lvlh_y_m, n.rel_pos_lvlh_z_m, "
-      "d.pos_eci_x_m - c.pos_eci_x_m, d.pos_eci_y_m - c.pos_eci_y_m, "
-      "d.pos_eci_z_m - c.pos_eci_z_m FROM nav_state n "
-      "JOIN truth_state d ON d.sc_id = n.sc_id AND d.step = n.step "
-      "JOIN truth_state c ON c.sc_id = n.chief_id AND c.step = n.step "
-      "WHERE n.step = 399 AND n.rel_valid = 1",
-      0);
-  EXPECT_EQ(end.rows.size(), 2u);
-  for (const auto& row : end.rows) {
-    const double est = std::hypot(std::stod(row[1]), std::stod(row[2]), std::stod(row[3]));
-    const double tru = std::hypot(std::stod(row[4]), std::stod(row[5]), std::stod(row[6]));
-    EXPECT_NEAR(est, tru, 1.0) << "sc " << row[0] << ": range to the new chief, estimate vs truth";
-  }
+  std::vector<int> others;
+  for (int id : {2, 3, 4})
+    if (id != new_chief) others.push_back(id);
+  expect_rereferenced(a, new_chief, effective, others);
+}
+}  // namespace
+
+TEST(Run, ChiefLostIsReplacedAndTheDeputiesReReference) { expect_chief_lost_is_replaced(""); }
+
+// The same with one filter per deputy, where the deputies read only the chief's NavState (DESIGN §4): the
+// new chief's NavState(E − 1) reaches them because it republishes it in sc/chief at E.
+TEST(Run, ChiefLostIsReplacedWhenTheDeputiesReadOnlyTheChief) {
+  expect_chief_lost_is_replaced("--set nav.cooperative=off");
+}
+
+// A chief change with the old chief alive (an operator's `chief assign`), deputies reading only the chief:
+// the old chief re-references from its own absolute estimate and the new chief's republished NavState(E − 1),
+// the other deputies from both chiefs' step-(E − 1) reports; nobody restarts.
+TEST(Run, AssignedChiefWhenTheDeputiesReadOnlyTheChief) {
+  Tmp tmp;
+  const auto scenario =
+      demo_with_events(tmp.dir, "  - {step: 100, kind: ground_command, text: 'chief assign 3'}\n");
+  const auto archive = tmp.dir / "a.db";
+  const auto r =
+      run_ffsim("run " + scenario.string() + " --set duration_s=400 --set nav.cooperative=off" +
+                    " --runs-dir " + (tmp.dir / "runs").string() + " --archive " + archive.string(),
+                tmp.dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  Archive a(archive.string(), {Archive::Mode::read_only});
+  const auto asg =
+      a.query("SELECT chief_id, decided_step, effective_step FROM chief_assignment WHERE epoch = 2", 1);
+  ASSERT_EQ(asg.rows.size(), 1u) << "a second assignment";
+  EXPECT_EQ(asg.rows[0][0], "3");
+  EXPECT_EQ(asg.rows[0][1], "120") << "the first decision step at or after the command's step";
+  const std::int64_t effective = std::stoll(asg.rows[0][2]);
+  EXPECT_EQ(effective, 121);
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM housekeeping WHERE sc_id = 1 AND step >= 121 AND role = 0"),
+            400 - 121)
+      << "the old chief flies as a deputy from E";
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM nav_state"), 4 * 400)
+      << "one NavState row per spacecraft per step";
+  expect_rereferenced(a, 3, effective, {1, 2, 4});
 }
 
 // --realtime R paces the run at R × real time with the barrier kept: 200 s of simulated time at R = 100 take
@@ -357,6 +406,30 @@ TEST(Run, RealtimePacingKeepsTheBarrier) {
   Archive a(archive.string(), {Archive::Mode::read_only});
   EXPECT_EQ(count(a, "SELECT COUNT(*) FROM housekeeping"), 800);
   EXPECT_EQ(count(a, "SELECT COUNT(*) FROM step_status"), 200);
+}
+
+// `ffsim topic echo ffsim/formation/nav --sc ID` while the deputies read only the chief's NavState: the chief
+// writes in sc/chief, not sc/<id>, and the tool still shows its samples, and only its (DESIGN §4).
+TEST(Run, TopicEchoOfOneSpacecraftFollowsItIntoTheChiefPartition) {
+  Tmp tmp;
+  ffsim::test::BackgroundFfsim run(
+      {"run", demo(), "--set", "duration_s=600", "--set", "nav.cooperative=off", "--realtime", "20",
+       "--domain", "77", "--runs-dir", (tmp.dir / "runs").string(), "--archive", (tmp.dir / "t.db").string()},
+      tmp.dir / "run.txt");
+  for (const int sc : {1, 2}) {
+    const auto echo = run_ffsim("topic echo ffsim/formation/nav --sc " + std::to_string(sc) +
+                                    " --json --count 3 --timeout 20 --domain 77",
+                                tmp.dir);
+    ASSERT_EQ(echo.exit_code, 0) << echo.output;
+    std::istringstream lines(echo.output);
+    int samples = 0;
+    for (std::string line; std::getline(lines, line);) {
+      if (line.empty() || line[0] != '{') continue;
+      ++samples;
+      EXPECT_NE(line.find("\"sc_id\":" + std::to_string(sc) + ","), std::string::npos) << line;
+    }
+    EXPECT_EQ(samples, 3) << echo.output;
+  }
 }
 
 // --spacecraft-per-process K: K participants in one process, the same tables as one process each; kill

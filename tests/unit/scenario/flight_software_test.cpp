@@ -13,9 +13,10 @@ namespace {
 
 Scenario demo() {
   const char* d = std::getenv("FFSIM_SOURCE_DIR");
-  auto r = load_scenario(std::string(d != nullptr ? d : ".") + "/scenarios/demo.yaml",
-                         {"spacecraft_defaults.thruster_magnitude_sigma=0.01",
-                          "spacecraft_defaults.thruster_pointing_sigma_deg=0.5", "nav.ukf_kappa=-3"});
+  auto r = load_scenario(
+      std::string(d != nullptr ? d : ".") + "/scenarios/demo.yaml",
+      {"spacecraft_defaults.thruster_magnitude_sigma=0.01",
+       "spacecraft_defaults.thruster_pointing_sigma_deg=0.5", "nav.ukf_kappa=-3", "nav.partner_links=true"});
   EXPECT_TRUE(r.has_value()) << r.error().message;
   return *r;
 }
@@ -59,6 +60,30 @@ TEST(FlightSoftwarePart, YamlRoundTripIsExact) {
   EXPECT_EQ(*back->nav.ukf_kappa, -3.0);
   EXPECT_EQ(back->sensors.ranging.range_rate_sigma_mps, 5e-4);
   EXPECT_EQ(back->member_ids, c->member_ids);
+  EXPECT_TRUE(back->nav.partner_links);
+}
+
+// Which filter runs and whose NavState a spacecraft reads (DESIGN §4, §5): the joint filter up to
+// cooperative_max_deputies under auto; every peer's NavState with it or with partner_links, else the chief's.
+TEST(FlightSoftwarePart, JointFilterAndPeerDataFollowTheNavKeys) {
+  Nav n;
+  EXPECT_TRUE(joint_filter_runs(n, 4));
+  EXPECT_FALSE(joint_filter_runs(n, 5));
+  EXPECT_TRUE(reads_every_peer(n, 4));
+  EXPECT_FALSE(reads_every_peer(n, 5));
+  n.partner_links = true;
+  EXPECT_FALSE(joint_filter_runs(n, 5));
+  EXPECT_TRUE(reads_every_peer(n, 5));
+  n.partner_links = false;
+  n.cooperative = Cooperative::on;
+  EXPECT_TRUE(joint_filter_runs(n, 15));
+  EXPECT_TRUE(reads_every_peer(n, 15));
+  n.cooperative = Cooperative::off;
+  EXPECT_FALSE(joint_filter_runs(n, 1));
+  EXPECT_FALSE(reads_every_peer(n, 1));
+  n.cooperative = Cooperative::automatic;
+  n.cooperative_max_deputies = 7;
+  EXPECT_TRUE(joint_filter_runs(n, 7));
 }
 
 TEST(FlightSoftwarePart, FromYamlRejectsUnknownKeys) {
