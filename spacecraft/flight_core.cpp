@@ -58,7 +58,6 @@ FlightCore::FlightCore(const scenario::FlightSoftwareConfig& cfg)
     : cfg_(cfg),
       earth_(astro::earth_constants_by_name(cfg.constants).value_or(astro::kEgm96)),
       absolute_(absolute_config(cfg, earth_)),
-      relative_(relative_config(), cfg.initial_chief_id),
       keeper_(control::KeeperConfig{
           cfg.dt_s,
           {cfg.max_thrust_n, cfg.min_impulse_bit_ns, cfg.isp_s},
@@ -68,6 +67,8 @@ FlightCore::FlightCore(const scenario::FlightSoftwareConfig& cfg)
       ledger_(cfg.mass_kg, cfg.isp_s) {
   if (scenario::joint_filter_runs(cfg.nav, deputies()))
     formation_.emplace(relative_config(), cfg.sc_id, cfg.initial_chief_id);
+  else
+    relative_.emplace(relative_config(), cfg.initial_chief_id);
 }
 
 std::size_t FlightCore::deputies() const { return cfg_.member_ids.empty() ? 0 : cfg_.member_ids.size() - 1; }
@@ -90,16 +91,16 @@ std::vector<std::uint32_t> peers_to_wait_for(PeerData need, std::uint32_t self,
 }
 
 bool FlightCore::relative_ready() const {
-  return formation_ ? formation_->initialized() : relative_.initialized();
+  return formation_ ? formation_->initialized() : relative_->initialized();
 }
 nav::RelVec FlightCore::relative_state() const {
-  return formation_ ? formation_->state() : relative_.state();
+  return formation_ ? formation_->state() : relative_->state();
 }
 nav::RelMat FlightCore::relative_covariance() const {
-  return formation_ ? formation_->covariance() : relative_.covariance();
+  return formation_ ? formation_->covariance() : relative_->covariance();
 }
 nav::RelativeNavDiagnostics FlightCore::relative_diagnostics() const {
-  return formation_ ? formation_->diagnostics() : relative_.diagnostics();
+  return formation_ ? formation_->diagnostics() : relative_->diagnostics();
 }
 
 nav::RelativeNavConfig FlightCore::relative_config() const {
@@ -230,37 +231,37 @@ astro::StateEci virtual_old_chief(const astro::StateEci& new_chief, const astro:
 void FlightCore::change_chief(const StepInputs& in) {
   const std::uint32_t old_chief = last_chief_id_;
   if (in.chief_id == cfg_.sc_id) {
-    relative_.reset(in.chief_id);
+    relative_->reset(in.chief_id);
     return;
   }
   const PeerReport* nc = find_peer(in.peers, in.chief_id);
   if (nc == nullptr || !nc->abs_valid) {
-    relative_.reset(in.chief_id);
+    relative_->reset(in.chief_id);
     ++cold_starts_;
     return;
   }
   if (old_chief == cfg_.sc_id) {
     if (last_abs_ && std::fabs(last_abs_->t_s - nc->t_s) < 1e-6) {
-      relative_.initialize_from_absolute(in.chief_id, nc->t_s, last_abs_->state, last_abs_->cov, nc->abs,
-                                         nc->abs_cov);
+      relative_->initialize_from_absolute(in.chief_id, nc->t_s, last_abs_->state, last_abs_->cov, nc->abs,
+                                          nc->abs_cov);
     } else {
-      relative_.reset(in.chief_id);
+      relative_->reset(in.chief_id);
       ++cold_starts_;
     }
     return;
   }
-  if (!relative_.initialized() || relative_.chief_id() != old_chief || !nc->rel_valid ||
-      nc->chief_id != old_chief || std::fabs(relative_.time_s() - nc->t_s) > 1e-6) {
-    relative_.reset(in.chief_id);
+  if (!relative_->initialized() || relative_->chief_id() != old_chief || !nc->rel_valid ||
+      nc->chief_id != old_chief || std::fabs(relative_->time_s() - nc->t_s) > 1e-6) {
+    relative_->reset(in.chief_id);
     ++cold_starts_;
     return;
   }
   const PeerReport* oc = find_peer(in.peers, old_chief);
   const astro::StateEci old_abs =
       oc != nullptr && oc->abs_valid ? oc->abs : virtual_old_chief(nc->abs, nc->rel_lvlh);
-  if (!relative_.rereference(in.chief_id, {in.chief_id, nc->t_s, nc->rel_lvlh, nc->rel_cov}, old_abs,
-                             nc->abs)) {
-    relative_.reset(in.chief_id);
+  if (!relative_->rereference(in.chief_id, {in.chief_id, nc->t_s, nc->rel_lvlh, nc->rel_cov}, old_abs,
+                              nc->abs)) {
+    relative_->reset(in.chief_id);
     ++cold_starts_;
   }
 }
@@ -382,13 +383,13 @@ Result<StepOutputs> FlightCore::step(const StepInputs& in) {
       step_in.chief = {chief->abs_valid, chief->t_s, chief->abs, chief->abs_cov, chief->raw_fix};
       step_in.partners = partners;
       step_in.ranges_to_self = to_self;
-      const auto summary = relative_.fuse_peer_step(step_in);
+      const auto summary = relative_->fuse_peer_step(step_in);
       last_nis_ = summary.max_nis;
-      if (relative_.initialized() && chief->abs_valid) rel_at_chief_t = relative_.rel_state_lvlh();
+      if (relative_->initialized() && chief->abs_valid) rel_at_chief_t = relative_->rel_state_lvlh();
     }
-    if (relative_.initialized()) {
-      if (auto r = relative_.propagate_to(in.t_s); !r) return tl::unexpected(r.error());
-      relative_.fuse_own(in.t_s, in.own.ranges);
+    if (relative_->initialized()) {
+      if (auto r = relative_->propagate_to(in.t_s); !r) return tl::unexpected(r.error());
+      relative_->fuse_own(in.t_s, in.own.ranges);
     }
   }
   last_own_fix_ = in.own.gnss;
@@ -405,7 +406,7 @@ Result<StepOutputs> FlightCore::step(const StepInputs& in) {
         if (formation_)
           formation_->apply_own_impulse(*dv);  // the estimates follow the burn executed at t_k⁺
         else
-          relative_.apply_own_impulse(*dv);
+          relative_->apply_own_impulse(*dv);
         if (absolute_.initialized())
           absolute_.apply_impulse(astro::frames::lvlh_vector_to_eci(absolute_.state(), *dv));
         Burn b;

@@ -139,8 +139,10 @@ class FlightCore {
   scenario::FlightSoftwareConfig cfg_;
   astro::EarthConstants earth_;
   nav::AbsoluteFilter absolute_;
-  nav::RelativeNavigator relative_;
-  std::optional<nav::FormationNavigator> formation_;  // nav.cooperative: replaces relative_
+  // Exactly one of the two runs (scenario::joint_filter_runs): the joint filter of the whole formation, or
+  // one filter per deputy.
+  std::optional<nav::RelativeNavigator> relative_;
+  std::optional<nav::FormationNavigator> formation_;
   control::TwoImpulseKeeper keeper_;
   std::optional<control::DlqrKeeper> dlqr_;  // control.law lqr: built at the first decision
   control::DeltaVLedger ledger_;
