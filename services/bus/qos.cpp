@@ -70,6 +70,7 @@ dds::DomainParticipantQos participant_qos(TransportProfile profile) {
   udp->interfaceWhiteList = {address};
   udp->maxInitialPeersRange = static_cast<std::uint32_t>(kParticipantSpec.max_initial_peers_range);
   auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+  shm->healthy_check_timeout_ms(kParticipantSpec.shm_healthy_check_timeout_ms);
   q.transport().use_builtin_transports = false;
   q.transport().user_transports = {shm, udp};
 

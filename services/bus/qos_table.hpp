@@ -56,7 +56,12 @@ struct ParticipantSpec {
   double announcement_period_s;
   std::int32_t max_initial_peers_range;  // initial peers 127.0.0.1 expanded to participant ids 0..range-1
   std::string_view loopback_address;
+  // How long an SHM listener may not answer before its writers declare its port dead; from then on it hears
+  // nothing over SHM. Fast DDS's default, 1 s, made a deputy SIGSTOPped for 1.6 s deaf to the world's
+  // `dropped` frames (it exited 1, not 3) or stalled a peer's write past a 1 s member timeout in ~10 % of
+  // runs (tests/integration/run_test.cpp, StalledDeputy…); with 5 s, 0 of 45.
+  std::uint32_t shm_healthy_check_timeout_ms;
 };
-inline constexpr ParticipantSpec kParticipantSpec{2.0, 0.5, 64, "127.0.0.1"};
+inline constexpr ParticipantSpec kParticipantSpec{2.0, 0.5, 64, "127.0.0.1", 5000};
 
 }  // namespace ffsim::bus

@@ -65,9 +65,11 @@ std::string profiles_xml() {
       "        <interfaceWhiteList><address>{}</address></interfaceWhiteList>\n      "
       "</transport_descriptor>\n",
       p.max_initial_peers_range, p.loopback_address);
-  x += "      <transport_descriptor>\n        <transport_id>ffsim_shm</transport_id>\n        "
-       "<type>SHM</type>\n"
-       "      </transport_descriptor>\n    </transport_descriptors>\n";
+  x += fmt::format(
+      "      <transport_descriptor>\n        <transport_id>ffsim_shm</transport_id>\n        "
+      "<type>SHM</type>\n        <healthy_check_timeout_ms>{}</healthy_check_timeout_ms>\n"
+      "      </transport_descriptor>\n    </transport_descriptors>\n",
+      p.shm_healthy_check_timeout_ms);
   const std::string locator = fmt::format(
       "<locator><udpv4><address>{}</address><port>0</port></udpv4></locator>", p.loopback_address);
   x += fmt::format("    <participant profile_name=\"{}\">\n      <rtps>\n", kParticipantProfileName);

@@ -192,7 +192,8 @@ TEST(Run, StalledDeputyIsDroppedAndExitsThreeWhenItWakes) {
   // to it can stall about a second inside Fast DDS's shared-memory transport; the default timeout is 10 s.)
   Archive a(archive.string(), {Archive::Mode::read_only});
   EXPECT_EQ(count(a, "SELECT COUNT(*) FROM step_status"), 160);
-  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM housekeeping WHERE sc_id = 1"), 160) << "the chief finishes";
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM housekeeping WHERE sc_id = 1"), 160) << "the chief finishes\n"
+                                                                                << r.output;
   EXPECT_LT(count(a, "SELECT COUNT(*) FROM housekeeping WHERE sc_id = 3"), 160);
   const auto last =
       a.query("SELECT dropped, deterministic FROM step_status ORDER BY step DESC", 1).rows.at(0);

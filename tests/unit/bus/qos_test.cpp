@@ -77,14 +77,19 @@ TEST(Qos, LoopbackProfileStaysOnLoopback) {
   EXPECT_DOUBLE_EQ(q.wire_protocol().builtin.discovery_config.leaseDuration.to_ns() * 1e-9, 2.0);
   EXPECT_DOUBLE_EQ(q.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod.to_ns() * 1e-9,
                    0.5);
-  bool udp_seen = false;
+  bool udp_seen = false, shm_seen = false;
   for (const auto& t : q.transport().user_transports) {
     if (auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(t)) {
       udp_seen = true;
       EXPECT_GE(udp->maxInitialPeersRange, 64u);
     }
+    if (auto shm = std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t)) {
+      shm_seen = true;
+      EXPECT_EQ(shm->healthy_check_timeout_ms(), 5000u);
+    }
   }
   EXPECT_TRUE(udp_seen);
+  EXPECT_TRUE(shm_seen);
 }
 
 TEST(Qos, LoopbackCheckCatchesEveryWayOut) {
@@ -124,6 +129,14 @@ TEST(QosXml, GeneratedProfileEqualsTheTable) {
             expected.wire_protocol().builtin.discovery_config.leaseDuration);
   EXPECT_EQ(pq.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod,
             expected.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod);
+  int shm_checked = 0;
+  for (const auto& t : pq.transport().user_transports) {
+    if (auto shm = std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t)) {
+      EXPECT_EQ(shm->healthy_check_timeout_ms(), kParticipantSpec.shm_healthy_check_timeout_ms);
+      ++shm_checked;
+    }
+  }
+  EXPECT_EQ(shm_checked, 1) << "the profile's SHM transport";
 
   // A disabled participant sends nothing; it only lets us resolve the endpoint profiles.
   fdds::DomainParticipantFactoryQos fq;
