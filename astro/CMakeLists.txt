@@ -5,4 +5,4 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/relative.cmake)  # relative models, formatio
 include(${CMAKE_CURRENT_SOURCE_DIR}/compare.cmake)   # model comparison against a numerical truth
 ffsim_add_library(ffsim_astro
   SOURCES ${FFSIM_ASTRO_SOURCES}
-  DEPS Eigen3::Eigen tl::expected fmt::fmt SUNDIALS::cvode_shared)
+  DEPS ffsim_base Eigen3::Eigen SUNDIALS::cvode_shared)

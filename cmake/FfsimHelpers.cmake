@@ -4,6 +4,9 @@
 #   ffsim_add_benchmark(NAME SOURCES ... [DEPS ...])
 
 set(FFSIM_WARNINGS -Wall -Wextra -Wpedantic)
+if(FFSIM_WERROR)
+  list(APPEND FFSIM_WARNINGS -Werror)
+endif()
 
 function(ffsim_target_defaults target)
   target_compile_options(${target} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${FFSIM_WARNINGS}>)

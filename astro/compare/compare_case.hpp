@@ -26,9 +26,9 @@
 #include "astro/constants.hpp"
 #include "astro/elements/orbital_elements.hpp"
 #include "astro/force/force_model.hpp"
-#include "astro/result.hpp"
 #include "astro/time/epoch.hpp"
 #include "astro/types.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::astro::compare {
 

@@ -7,7 +7,7 @@
 // Units: rad. Outputs are wrapped to the branch of the input (E and f stay within π of M, so angles unwrap
 //   continuously along an orbit).
 // Validity: 0 ≤ e < 1 (Result error otherwise).
-#include "astro/result.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::astro::elements {
 

@@ -15,7 +15,7 @@
 //   0 (the set is singular at i = 0); the regularised terms are inaccurate within ~0.2° of 63.43°/116.57°.
 #include "astro/constants.hpp"
 #include "astro/elements/orbital_elements.hpp"
-#include "astro/result.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::astro::elements {
 

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 
 #include "astro/elements/orbital_elements.hpp"
-#include "astro/result.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::astro::elements {
 

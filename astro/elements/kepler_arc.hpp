@@ -10,8 +10,8 @@
 // Frame/units: any inertial frame; m, m/s, s. Validity: elliptic (negative energy) states; any Δt (either
 // sign). Used as the Encke reference orbit of astro/propagation/propagator.hpp and as a Kepler truth in
 // tests.
-#include "astro/result.hpp"
 #include "astro/types.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::astro::elements {
 

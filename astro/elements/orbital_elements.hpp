@@ -10,8 +10,8 @@
 // = 0
 //   (ω := 0 there, M measured from the node) and Ω for i = 0 (Ω := 0, node along x̂); the nonsingular set is
 //   regular at e = 0 but still singular at i = 0.
-#include "astro/result.hpp"
 #include "astro/types.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::astro::elements {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "astro/assert.hpp"
+#include "base/assert.hpp"
 
 namespace ffsim::astro::force {
 namespace {

@@ -12,7 +12,7 @@
 // Valid: first order in the differences; δΩ ∝ 1/sin i0 is singular for equatorial chiefs (error returned);
 //   (8.13) is singular at the critical inclination 63.435° (error returned).
 #include "astro/constants.hpp"
-#include "astro/result.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::astro::formation {
 

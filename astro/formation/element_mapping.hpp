@@ -14,8 +14,8 @@
 // there).
 #include "astro/elements/orbital_elements.hpp"
 #include "astro/formation/element_formations.hpp"
-#include "astro/result.hpp"
 #include "astro/types.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::astro::formation {
 

@@ -12,8 +12,8 @@
 //   x = ρx sin(nt + α) (α = 0: the deputy crosses the chief's orbit plane going up at t = 0 for a PCO).
 // Valid: CW generators assume a circular chief and |ρ| ≪ a (use (5.62) or element design below for larger ρ).
 #include "astro/relative/nonlinear.hpp"
-#include "astro/result.hpp"
 #include "astro/types.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::astro::formation {
 

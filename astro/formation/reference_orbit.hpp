@@ -8,8 +8,8 @@
 // real spacecraft drifts from it (that is what keeping corrects).
 #include "astro/constants.hpp"
 #include "astro/elements/orbital_elements.hpp"
-#include "astro/result.hpp"
 #include "astro/types.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::astro::formation {
 

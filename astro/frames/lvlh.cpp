@@ -2,7 +2,7 @@
 
 #include <Eigen/Geometry>
 
-#include "astro/assert.hpp"
+#include "base/assert.hpp"
 
 namespace ffsim::astro::frames {
 

@@ -29,8 +29,8 @@
 #include "astro/elements/kepler_arc.hpp"
 #include "astro/force/force_model.hpp"
 #include "astro/force/thrust.hpp"
-#include "astro/result.hpp"
 #include "astro/types.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::astro::propagation {
 

@@ -8,8 +8,8 @@
 // time). Valid: R > 0; Result error below min_range_m (Ṙ and its partials are undefined at coincidence).
 #include <Eigen/Core>
 
-#include "astro/result.hpp"
 #include "astro/types.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::astro::range {
 

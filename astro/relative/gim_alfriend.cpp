@@ -5,11 +5,11 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "astro/assert.hpp"
 #include "astro/elements/brouwer.hpp"
 #include "astro/elements/secular.hpp"
 #include "astro/frames/lvlh.hpp"
 #include "astro/relative/nonlinear.hpp"
+#include "base/assert.hpp"
 
 namespace ffsim::astro::relative {
 

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "astro/assert.hpp"
 #include "astro/elements/anomaly.hpp"
 #include "astro/frames/lvlh.hpp"
 #include "astro/relative/detail/ode.hpp"
+#include "base/assert.hpp"
 
 namespace ffsim::astro::relative {
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "astro/assert.hpp"
 #include "astro/elements/anomaly.hpp"
+#include "base/assert.hpp"
 
 namespace ffsim::astro::relative {
 

@@ -19,8 +19,8 @@
 
 #include "astro/constants.hpp"
 #include "astro/elements/orbital_elements.hpp"
-#include "astro/result.hpp"
 #include "astro/types.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::astro::relative {
 

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "astro/assert.hpp"
 #include "astro/elements/anomaly.hpp"
 #include "astro/relative/detail/ode.hpp"
+#include "base/assert.hpp"
 
 namespace ffsim::astro::relative {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The book's numerical truth for the J2 relative-motion models, in curvilinear coordinates, and the
 // element-driven Gim–Alfriend check against it. Shared by tests/unit/astro/relative/j2_models_test.cpp and
-// `ffsim validate ch7-ga` (services/validate/astro_book_cases.cpp), so both compute the same numbers.
+// `ffsim validate ch7-ga` (app/validate/astro_book_cases.cpp), so both compute the same numbers.
 // Source: [Alfriend2010] Sec. 7.3.2 "Numerical evaluation", stages (i)–(iv): chief and deputy integrated in
 // ECI
 //   with a zonal (J2–J5) field (astro/force/gravity.hpp), differenced in the chief's LVLH frame with the
@@ -19,8 +19,8 @@
 #include "astro/elements/orbital_elements.hpp"
 #include "astro/relative/gim_alfriend.hpp"
 #include "astro/relative/relative_model.hpp"
-#include "astro/result.hpp"
 #include "astro/types.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::astro::relative {
 

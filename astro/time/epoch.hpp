@@ -14,7 +14,7 @@
 #include <string>
 #include <string_view>
 
-#include "astro/result.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::astro::time {
 

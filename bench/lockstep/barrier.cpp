@@ -13,11 +13,13 @@
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 
+#include "base/exit_codes.hpp"
+#include "base/logging.hpp"
+#include "base/stop_signals.hpp"
 #include "services/bus/endpoint.hpp"
 #include "services/bus/error.hpp"
 #include "services/bus/ready.hpp"
 #include "services/bus/step_buffer.hpp"
-#include "services/launcher/cli.hpp"
 
 namespace ffsim::bench {
 namespace {
@@ -27,12 +29,12 @@ std::chrono::milliseconds to_ms(double s) { return std::chrono::milliseconds(sta
 }  // namespace
 
 int run_barrier_world(const BarrierProcessOptions& o) {
-  const std::atomic<bool>& stop = cli::install_stop_signals();
+  const std::atomic<bool>& stop = ffsim::install_stop_signals();
   const auto timeout = to_ms(o.timeout_s);
   bus::ParticipantOptions po;
   po.domain_id = o.domain;
   po.participant_id = 0;
-  po.identity = {"world", 0};
+  po.identity = {bus::ParticipantKind::world, 0};
   bus::Participant participant(po);
 
   bus::Writer<ffsim::StepStatus> start(participant, bus::topic::step_status);
@@ -40,9 +42,9 @@ int run_barrier_world(const BarrierProcessOptions& o) {
   bus::StepBuffer<ffsim::GroundStep> done;
   bus::Reader<ffsim::GroundStep> done_reader(
       participant, bus::topic::ground_step, [&](const ffsim::GroundStep& g, const bus::SampleOrigin& origin) {
-        if (bus::spoken_by(origin, "ground", 0)) {
+        if (bus::spoken_by(origin, bus::ParticipantKind::ground, 0)) {
           done.put(0, g.step(), g);
-        } else if (origin.identity && origin.identity->kind == "sc" &&
+        } else if (origin.identity && origin.identity->kind == bus::ParticipantKind::spacecraft &&
                    g.ground_session() == origin.identity->id) {
           done.put(origin.identity->id, g.step(), g);
         } else {
@@ -51,10 +53,10 @@ int run_barrier_world(const BarrierProcessOptions& o) {
       });
   bus::ReadyTracker ready(participant);
 
-  std::vector<bus::MemberKey> expected{{ffsim::KIND_GROUND, 0}};
+  std::vector<bus::MemberKey> expected{{bus::ParticipantKind::ground, 0}};
   std::vector<std::uint32_t> members{0};
   for (std::uint32_t id = 1; id <= o.spacecraft; ++id) {
-    expected.push_back({ffsim::KIND_SPACECRAFT, id});
+    expected.push_back({bus::ParticipantKind::spacecraft, id});
     members.push_back(id);
   }
   const int m = static_cast<int>(members.size());
@@ -93,25 +95,27 @@ int run_barrier_world(const BarrierProcessOptions& o) {
 }
 
 int run_barrier_member(const BarrierProcessOptions& o) {
-  const std::atomic<bool>& stop = cli::install_stop_signals();
+  const std::atomic<bool>& stop = ffsim::install_stop_signals();
   const auto timeout = to_ms(o.timeout_s);
   const bool ground = o.kind == "ground";
   bus::ParticipantOptions po;
   po.domain_id = o.domain;
   po.participant_id = o.participant_id;
-  po.identity = {ground ? "ground" : "sc", ground ? 0u : o.id};
+  po.identity = {ground ? bus::ParticipantKind::ground : bus::ParticipantKind::spacecraft,
+                 ground ? 0u : o.id};
   bus::Participant participant(po);
 
   bus::StepBuffer<ffsim::StepStatus> starts;
   bus::Reader<ffsim::StepStatus> start_reader(
       participant, bus::topic::step_status,
       [&](const ffsim::StepStatus& st, const bus::SampleOrigin& origin) {
-        if (bus::spoken_by(origin, "world", 0)) starts.put(0, st.step(), st);
+        if (bus::spoken_by(origin, bus::ParticipantKind::world, 0)) starts.put(0, st.step(), st);
       });
   bus::Writer<ffsim::GroundStep> done(participant, bus::topic::ground_step);
   bus::Writer<ffsim::Ready> ready_writer(participant, bus::topic::ready);
   ffsim::Ready r;
-  r.kind(ground ? ffsim::KIND_GROUND : ffsim::KIND_SPACECRAFT);
+  r.kind(ground ? bus::to_wire(bus::ParticipantKind::ground)
+                : bus::to_wire(bus::ParticipantKind::spacecraft));
   r.id(ground ? 0u : o.id);
   r.pid(static_cast<std::uint32_t>(::getpid()));
   const auto requirements = bus::all_matched(start_reader, done);
@@ -166,7 +170,7 @@ Measurement measure_barrier(const std::string& self_exe, const BarrierRun& run) 
   for (const auto& c : children) pids.push_back(c.pid);
   const std::size_t world = children.size() - 1;
 
-  const std::atomic<bool>& interrupted = cli::install_stop_signals();
+  const std::atomic<bool>& interrupted = ffsim::install_stop_signals();
   std::vector<Snapshot> marks;
   const auto deadline = t0 + std::chrono::milliseconds(static_cast<long>(run.timeout_s * 1000));
   while (!reap_exited(children)) {

@@ -15,8 +15,10 @@
 #include <yaml-cpp/yaml.h>
 #include <nlohmann/json.hpp>
 
-#include "services/bus/error.hpp"
-#include "services/launcher/cli.hpp"
+#include "base/error.hpp"
+#include "base/exit_codes.hpp"
+#include "base/logging.hpp"
+#include "base/stop_signals.hpp"
 #include "services/scenario/scenario.hpp"
 
 namespace ffsim::bench {
@@ -24,7 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // The launcher's progress line when its stderr is not a terminal: "progress step=<k+1>/<steps> ...", printed
-// after step k for k a multiple of 600 and for the last step (services/launcher/run_cmd.cpp).
+// after step k for k a multiple of 600 and for the last step (app/run_cmd.cpp).
 bool parse_progress(const std::string& line, std::uint64_t& k) {
   unsigned long long done = 0, steps = 0;
   if (std::sscanf(line.c_str(), "progress step=%llu/%llu", &done, &steps) != 2 || done == 0) return false;
@@ -224,7 +226,7 @@ FullResult measure_full_system(const FullRun& run) {
   std::string out_text;
   std::vector<std::string> last_errors;
   std::string archive;
-  const std::atomic<bool>& interrupted = cli::install_stop_signals();
+  const std::atomic<bool>& interrupted = ffsim::install_stop_signals();
   const auto deadline = t0 + std::chrono::milliseconds(static_cast<long>(run.timeout_s * 1000));
   while (!reap_exited(children) || launcher.out_fd >= 0 || launcher.err_fd >= 0) {
     for (const auto& line : read_lines(children, std::chrono::milliseconds(20))) {

@@ -23,10 +23,12 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "base/error.hpp"
+#include "base/exit_codes.hpp"
+#include "base/logging.hpp"
+#include "base/stop_signals.hpp"
 #include "bench/lockstep/barrier.hpp"
 #include "bench/lockstep/full_system.hpp"
-#include "services/bus/error.hpp"
-#include "services/launcher/cli.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -261,30 +263,30 @@ int run_benchmark(Options& o) {
   if (const char* iso = std::getenv("FFSIM_ISOLATED"); !iso || std::string(iso) != "1") {
     spdlog::error("not in a private network namespace: run it as tests/support/isolated.sh {} ...",
                   fs::read_symlink("/proc/self/exe").string());
-    return ffsim::cli::kExitBadInput;
+    return ffsim::kExitBadInput;
   }
   const fs::path self = fs::read_symlink("/proc/self/exe");
   if (o.ffsim_exe.empty()) o.ffsim_exe = (self.parent_path().parent_path() / "bin" / "ffsim").string();
   if (!fs::exists(o.ffsim_exe)) {
     spdlog::error("no ffsim executable at {} (build the ffsim target, or give --ffsim)", o.ffsim_exe);
-    return ffsim::cli::kExitBadInput;
+    return ffsim::kExitBadInput;
   }
   if (!fs::exists(o.scenario)) {
     spdlog::error("no scenario {}", o.scenario);
-    return ffsim::cli::kExitBadInput;
+    return ffsim::kExitBadInput;
   }
   if (o.steps == 0 || o.steps % kLauncherProgressPeriod != 0) {
     spdlog::error("--steps must be a positive multiple of {} (the launcher's progress period)",
                   kLauncherProgressPeriod);
-    return ffsim::cli::kExitBadInput;
+    return ffsim::kExitBadInput;
   }
   for (const auto n : o.spacecraft) {
     if (n < 1 || n > 32) {
       spdlog::error("--spacecraft {}: 1..32 (ranging partners per spacecraft are at most 32)", n);
-      return ffsim::cli::kExitBadInput;
+      return ffsim::kExitBadInput;
     }
   }
-  const std::atomic<bool>& interrupted = ffsim::cli::install_stop_signals();
+  const std::atomic<bool>& interrupted = ffsim::install_stop_signals();
   const auto t0 = std::chrono::steady_clock::now();
   const double load_before = load_average();
   std::vector<Row> rows;
@@ -342,7 +344,7 @@ int run_benchmark(Options& o) {
   } else {
     print_table(o, rows, wall_s, load_before, load_after);
   }
-  return failed ? ffsim::cli::kExitFailed : ffsim::cli::kExitOk;
+  return failed ? ffsim::kExitFailed : ffsim::kExitOk;
 }
 
 }  // namespace
@@ -385,7 +387,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--json", o.json, "one JSON object on stdout instead of the table");
   app.add_flag("--keep-temp", o.keep_temp, "keep the generated scenarios and run archives");
-  ffsim::cli::add_log_level_option(app, o.log_level);
+  ffsim::add_log_level_option(app, o.log_level);
   // Hidden: the barrier's child processes (an empty group hides an option from --help).
   app.add_flag("--barrier-world", o.barrier_world)->group("");
   app.add_flag("--barrier-member", o.barrier_member)->group("");
@@ -405,7 +407,7 @@ int main(int argc, char** argv) {
     o.child.domain = o.domain;
     const std::string name =
         o.barrier_world ? "barrier-world" : fmt::format("barrier-{}-{}", o.child.kind, o.child.id);
-    ffsim::cli::setup_logging(name, o.log_level == "info" ? "warn" : o.log_level);
+    ffsim::setup_logging(name, o.log_level == "info" ? "warn" : o.log_level);
     try {
       return o.barrier_world ? run_barrier_world(o.child) : run_barrier_member(o.child);
     } catch (const ffsim::RuntimeError& e) {
@@ -413,7 +415,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  ffsim::cli::setup_logging("lockstep-bench", o.log_level);
+  ffsim::setup_logging("lockstep-bench", o.log_level);
   try {
     return run_benchmark(o);
   } catch (const ffsim::InputError& e) {

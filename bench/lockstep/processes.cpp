@@ -18,7 +18,7 @@
 
 #include <fmt/core.h>
 
-#include "services/bus/error.hpp"
+#include "base/error.hpp"
 
 namespace ffsim::bench {
 namespace {

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "astro/frames/lvlh.hpp"
-#include "ground/segment/archive.hpp"
+#include "ground/archive/archive.hpp"
 #include "services/scenario/scenario.hpp"
 
 namespace ffsim::ground::console {

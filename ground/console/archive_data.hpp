@@ -7,7 +7,7 @@
 // Frames/units: as archived (README "The run archive"): ECI = EME2000, m, m/s; LVLH of
 // astro/frames/lvlh.hpp (x radial, y along-track, z orbit normal); t in s past the scenario epoch.
 // Relative truth is eci_to_lvlh(chief truth, deputy truth) without the chief's acceleration (ω_x = 0, exact
-// for two-body; an O(J2) error in ẏ, ż otherwise, the same convention as services/launcher/run_summary).
+// for two-body; an O(J2) error in ẏ, ż otherwise, the same convention as app/run_summary).
 #include <array>
 #include <cstdint>
 #include <map>

@@ -10,10 +10,10 @@
 #include <map>
 #include <set>
 
+#include "base/error.hpp"
 #include "ground/console/csv.hpp"
 #include "ground/console/detail/output.hpp"
 #include "ground/console/oem.hpp"
-#include "services/bus/error.hpp"
 
 namespace ffsim::ground::console {
 

@@ -22,8 +22,8 @@
 #include <string_view>
 #include <vector>
 
+#include "ground/archive/archive.hpp"
 #include "ground/console/archive_data.hpp"
-#include "ground/segment/archive.hpp"
 
 namespace ffsim::ground::console {
 

@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <map>
 
+#include "base/error.hpp"
 #include "ground/console/console_archive.hpp"
 #include "ground/console/detail/output.hpp"
 #include "ground/console/gnuplot.hpp"
-#include "services/bus/error.hpp"
 
 namespace ffsim::ground::console {
 

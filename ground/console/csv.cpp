@@ -1,6 +1,6 @@
 #include "ground/console/csv.hpp"
 
-#include "services/bus/error.hpp"
+#include "base/error.hpp"
 
 namespace ffsim::ground::console {
 

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <vector>
 
-#include "services/bus/error.hpp"
+#include "base/error.hpp"
 
 extern char** environ;
 

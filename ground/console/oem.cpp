@@ -9,8 +9,8 @@
 #include <cstdlib>
 
 #include "astro/time/epoch.hpp"
+#include "base/error.hpp"
 #include "ground/console/archive_data.hpp"
-#include "services/bus/error.hpp"
 
 namespace ffsim::ground::console {
 namespace {

@@ -14,7 +14,7 @@
 #include <cstddef>
 #include <string>
 
-#include "ground/segment/archive.hpp"
+#include "ground/archive/archive.hpp"
 
 namespace ffsim::ground::console {
 

@@ -1,7 +1,7 @@
 # services/bus: what every node shares to be a DDS node (DESIGN §2, §3).
 ffsim_add_library(ffsim_bus
   SOURCES identity.cpp topics.cpp qos.cpp participant.cpp endpoint.cpp ready.cpp
-  DEPS ffsim_idl fastrtps fastcdr spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json)
+  DEPS ffsim_base ffsim_idl fastrtps fastcdr spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json)
 add_dependencies(ffsim_bus ffsim_idl_reflect)
 
 # ffsim-qosgen: the QoS table as the Fast DDS XML profile and the C header of the Cyclone probes.

@@ -39,8 +39,8 @@ struct SampleOrigin {
 };
 
 // The rule against spoofing (DESIGN §3 user_data): a sample counts only when the participant that wrote it
-// announced itself as <kind>=<id>, e.g. ("sc", 3) for a sample about spacecraft 3.
-inline bool spoken_by(const SampleOrigin& origin, std::string_view kind, std::uint32_t id) {
+// announced itself as <kind>=<id>, e.g. (spacecraft, 3) for a sample about spacecraft 3.
+inline bool spoken_by(const SampleOrigin& origin, ParticipantKind kind, std::uint32_t id) {
   return origin.identity && origin.identity->kind == kind && origin.identity->id == id;
 }
 

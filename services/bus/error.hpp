@@ -1,24 +1,8 @@
 #pragma once
-// Environment failures at the boundaries of ffsim's processes (STYLE §6). Caught only in main() and the
-// launcher's supervisor, logged once and mapped to an exit code: InputError → 2, every other RuntimeError
-// → 1.
-#include <stdexcept>
-#include <string>
+// The bus's environment failures (STYLE §6), on top of base/error.hpp's RuntimeError.
+#include "base/error.hpp"
 
-namespace ffsim {
-
-class RuntimeError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// Bad input from the user (a file, an option, a name): nothing was started. Exit code 2.
-class InputError : public RuntimeError {
- public:
-  using RuntimeError::RuntimeError;
-};
-
-namespace bus {
+namespace ffsim::bus {
 
 // A DDS entity could not be created or an operation failed; the message names the entity and topic.
 class DdsError : public RuntimeError {
@@ -32,5 +16,4 @@ class Timeout : public RuntimeError {
   using RuntimeError::RuntimeError;
 };
 
-}  // namespace bus
-}  // namespace ffsim
+}  // namespace ffsim::bus

@@ -59,7 +59,7 @@ class PlaybackSource {
   PlaybackSource(Participant& participant, std::uint32_t source)
       : reader_(participant, topic::watermark,
                 [this, source](const ffsim::ArchiveWatermark& w, const SampleOrigin& o) {
-                  if (!spoken_by(o, "ground", 0) || w.sc_id() != source) return;
+                  if (!spoken_by(o, bus::ParticipantKind::ground, 0) || w.sc_id() != source) return;
                   committed_ = w.committed_step();
                   if (w.ground_session() > session_) session_ = w.ground_session();
                 }) {}

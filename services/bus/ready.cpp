@@ -32,8 +32,10 @@ void announce_ready(Writer<ffsim::Ready>& writer, const ffsim::Ready& ready,
 ReadyTracker::ReadyTracker(Participant& participant)
     : reader_(participant, topic::ready, [this](const ffsim::Ready& r, const SampleOrigin&) {
         {
+          const auto kind = kind_from_wire(r.kind());
+          if (!kind) return;  // not a kind of the contract: nobody waits for it
           std::lock_guard lock(mutex_);
-          seen_[{r.kind(), r.id()}] = r;
+          seen_[{*kind, r.id()}] = r;
         }
         changed_.notify_all();
       }) {}
@@ -59,17 +61,14 @@ std::optional<ffsim::Ready> ReadyTracker::ready_of(MemberKey member) const {
 }
 
 std::string describe_member(MemberKey member) {
-  switch (member.first) {
-    case ffsim::KIND_WORLD:
-      return "world";
-    case ffsim::KIND_SPACECRAFT:
-      return fmt::format("spacecraft {}", member.second);
-    case ffsim::KIND_GROUND:
-      return "ground";
-    case ffsim::KIND_CONSOLE:
-      return fmt::format("console {}", member.second);
+  switch (member.kind) {
+    case ParticipantKind::world:
+    case ParticipantKind::ground:
+      return std::string(kind_name(member.kind));
+    case ParticipantKind::spacecraft:
+      return fmt::format("spacecraft {}", member.id);
     default:
-      return fmt::format("member kind {} id {}", member.first, member.second);
+      return fmt::format("{} {}", kind_name(member.kind), member.id);
   }
 }
 

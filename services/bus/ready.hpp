@@ -36,7 +36,7 @@ std::vector<MatchRequirement> all_matched(const Endpoints&... endpoints) {
   return out;
 }
 
-using MemberKey = std::pair<std::uint32_t, std::uint32_t>;  // (KIND_*, id)
+using MemberKey = PeerIdentity;
 
 // The world's side: collects Ready samples.
 class ReadyTracker {

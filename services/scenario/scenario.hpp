@@ -10,7 +10,7 @@
 // [Alfriend2010] (8.15)), added to the reference, mapped mean → osculating with App. E
 // (astro/elements/brouwer.hpp) and then to ECI (astro/elements/orbital_elements.hpp to_state).
 //
-// Errors: Result<T> (astro/result.hpp), ErrorCode::parse_error, each line "FILE:LINE: FIELD: problem"
+// Errors: Result<T> (base/result.hpp), ErrorCode::parse_error, each line "FILE:LINE: FIELD: problem"
 // (several problems are reported together, one per line); a `--set` value is located as "FILE: --set K=V".
 #include <cstdint>
 #include <optional>
@@ -20,9 +20,9 @@
 #include "astro/elements/orbital_elements.hpp"
 #include "astro/force/force_model.hpp"
 #include "astro/formation/element_formations.hpp"
-#include "astro/result.hpp"
 #include "astro/time/epoch.hpp"
 #include "astro/types.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::scenario {
 

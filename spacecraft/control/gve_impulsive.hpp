@@ -21,8 +21,8 @@
 
 #include "astro/constants.hpp"
 #include "astro/formation/element_formations.hpp"
-#include "astro/result.hpp"
 #include "astro/types.hpp"
+#include "base/result.hpp"
 #include "spacecraft/control/thruster.hpp"
 
 namespace ffsim::fsw::control {

@@ -15,8 +15,8 @@
 #include <initializer_list>
 #include <optional>
 
-#include "astro/result.hpp"
 #include "astro/types.hpp"
+#include "base/result.hpp"
 #include "spacecraft/control/thruster.hpp"
 
 namespace ffsim::fsw::control {

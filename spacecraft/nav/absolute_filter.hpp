@@ -11,8 +11,8 @@
 //   the absolute position. The relative filter does not depend on that: the common error cancels there.
 // Frame/units: ECI (EME2000), m, m/s, s past the scenario epoch. Validity: Earth orbits; forward or backward.
 #include "astro/constants.hpp"
-#include "astro/result.hpp"
 #include "astro/types.hpp"
+#include "base/result.hpp"
 #include "spacecraft/nav/filters/chi2_gate.hpp"
 #include "spacecraft/nav/filters/ekf.hpp"
 #include "spacecraft/nav/measurements/gnss.hpp"

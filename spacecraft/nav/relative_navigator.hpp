@@ -24,8 +24,8 @@
 
 #include "astro/constants.hpp"
 #include "astro/relative/relative_model.hpp"
-#include "astro/result.hpp"
 #include "astro/types.hpp"
+#include "base/result.hpp"
 #include "spacecraft/nav/filters/chi2_gate.hpp"
 #include "spacecraft/nav/filters/ekf.hpp"
 #include "spacecraft/nav/filters/ukf.hpp"

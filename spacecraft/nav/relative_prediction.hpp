@@ -15,8 +15,8 @@
 
 #include "astro/constants.hpp"
 #include "astro/relative/relative_model.hpp"
-#include "astro/result.hpp"
 #include "astro/types.hpp"
+#include "base/result.hpp"
 
 namespace ffsim::fsw::nav {
 

@@ -1,7 +1,7 @@
 #include "spacecraft/nav/rereference.hpp"
 
-#include "astro/assert.hpp"
 #include "astro/frames/lvlh.hpp"
+#include "base/assert.hpp"
 
 namespace ffsim::fsw::nav {
 

@@ -37,8 +37,8 @@ bool eventually(Pred pred, std::chrono::milliseconds timeout = 10s) {
 }  // namespace
 
 TEST(BusParticipant, ReadersLearnWhoWroteASample) {
-  Participant world(options(0, {"world", 0}));
-  Participant sc3(options(2, {"sc", 3}));
+  Participant world(options(0, {ParticipantKind::world, 0}));
+  Participant sc3(options(2, {ParticipantKind::spacecraft, 3}));
   std::mutex m;
   std::vector<SampleOrigin> origins;
   Reader<ffsim::Actuation> reader(world, topic::actuation,
@@ -59,14 +59,14 @@ TEST(BusParticipant, ReadersLearnWhoWroteASample) {
   }));
   std::lock_guard lock(m);
   ASSERT_TRUE(origins[0].identity.has_value());
-  EXPECT_EQ(*origins[0].identity, (PeerIdentity{"sc", 3}));
+  EXPECT_EQ(*origins[0].identity, (PeerIdentity{ParticipantKind::spacecraft, 3}));
   EXPECT_EQ(origins[0].participant, sc3.key());
 }
 
 TEST(BusParticipant, PerSpacecraftPartitionsSeparateSpacecraft) {
-  Participant world(options(0, {"world", 0}));
-  Participant sc1(options(2, {"sc", 1}));
-  Participant sc2(options(3, {"sc", 2}));
+  Participant world(options(0, {ParticipantKind::world, 0}));
+  Participant sc1(options(2, {ParticipantKind::spacecraft, 1}));
+  Participant sc2(options(3, {ParticipantKind::spacecraft, 2}));
   Writer<ffsim::SensorFrame> to1(world, topic::sensors, EndpointOptions::for_spacecraft(1));
   std::atomic<int> got1{0}, got2{0};
   Reader<ffsim::SensorFrame> r1(
@@ -86,29 +86,30 @@ TEST(BusParticipant, PerSpacecraftPartitionsSeparateSpacecraft) {
 }
 
 TEST(BusParticipant, ReadyHandshakeWaitsForMatchesAndNamesTheMissing) {
-  Participant world(options(0, {"world", 0}));
+  Participant world(options(0, {ParticipantKind::world, 0}));
   ReadyTracker tracker(world);
   Writer<ffsim::SensorFrame> frames(world, topic::sensors, EndpointOptions::for_spacecraft(4));
 
-  Participant sc4(options(2, {"sc", 4}));
+  Participant sc4(options(2, {ParticipantKind::spacecraft, 4}));
   Reader<ffsim::SensorFrame> sensors(
       sc4, topic::sensors, [](const auto&, const auto&) {}, EndpointOptions::for_spacecraft(4));
   Writer<ffsim::Ready> ready(sc4, topic::ready);
   ffsim::Ready r;
-  r.kind(ffsim::KIND_SPACECRAFT);
+  r.kind(to_wire(ParticipantKind::spacecraft));
   r.id(4);
   r.pid(static_cast<std::uint32_t>(::getpid()));
   announce_ready(ready, r, all_matched(sensors), 10s);
 
-  const MemberKey expected[] = {{ffsim::KIND_SPACECRAFT, 4}, {ffsim::KIND_GROUND, 0}};
+  const MemberKey expected[] = {{ParticipantKind::spacecraft, 4}, {ParticipantKind::ground, 0}};
   const auto missing = tracker.wait_for(expected, 3s);
   ASSERT_EQ(missing.size(), 1u);
   EXPECT_EQ(describe_member(missing[0]), "ground");
-  ASSERT_TRUE(tracker.ready_of({ffsim::KIND_SPACECRAFT, 4}).has_value());
-  EXPECT_EQ(tracker.ready_of({ffsim::KIND_SPACECRAFT, 4})->pid(), static_cast<std::uint32_t>(::getpid()));
+  ASSERT_TRUE(tracker.ready_of({ParticipantKind::spacecraft, 4}).has_value());
+  EXPECT_EQ(tracker.ready_of({ParticipantKind::spacecraft, 4})->pid(),
+            static_cast<std::uint32_t>(::getpid()));
 
   // A member whose endpoints never match does not announce, and says which endpoint is unmatched.
-  Participant lonely(options(3, {"sc", 9}));
+  Participant lonely(options(3, {ParticipantKind::spacecraft, 9}));
   Reader<ffsim::SensorFrame> nobody(
       lonely, topic::sensors, [](const auto&, const auto&) {}, EndpointOptions::for_spacecraft(9));
   Writer<ffsim::Ready> ready9(lonely, topic::ready);
@@ -133,7 +134,7 @@ TEST(BusParticipant, QosFileReplacesARowAndMayNotLeaveLoopback) {
   <participant profile_name="ffsim.participant"><rtps><useBuiltinTransports>true</useBuiltinTransports></rtps></participant>
 </profiles></dds>)";
   }
-  auto o = options(0, {"tool", 1});
+  auto o = options(0, {ParticipantKind::tool, 1});
   o.qos_file = path;
   EXPECT_THROW(Participant{o}, ffsim::InputError) << "the file's participant profile uses builtin transports";
   o.multi_host = true;  // allowed with --multi-host; never enabled here beyond construction in this namespace
@@ -147,9 +148,11 @@ TEST(BusParticipant, QosFileReplacesARowAndMayNotLeaveLoopback) {
         << "rows the file omits keep the table";
   }
   std::remove(path.c_str());
-  auto bad = options(0, {"tool", 2});
+  auto bad = options(0, {ParticipantKind::tool, 2});
   bad.qos_file = "/nonexistent/ffsim.xml";
   EXPECT_THROW(Participant{bad}, ffsim::InputError);
-  EXPECT_THROW(Participant(options(120, {"tool", 3})), ffsim::InputError) << "participant id past 119";
-  EXPECT_THROW(Participant(options(1, {"tool", 3}, 101)), ffsim::InputError) << "domain past 100";
+  EXPECT_THROW(Participant(options(120, {ParticipantKind::tool, 3})), ffsim::InputError)
+      << "participant id past 119";
+  EXPECT_THROW(Participant(options(1, {ParticipantKind::tool, 3}, 101)), ffsim::InputError)
+      << "domain past 100";
 }

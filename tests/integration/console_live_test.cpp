@@ -18,8 +18,8 @@
 #pragma GCC diagnostic ignored "-Wrestrict"  // GCC bug 105329 on std::string concatenation at -O2
 
 #include "astro/constants.hpp"
-#include "ground/segment/archive.hpp"
-#include "ground/segment/fuel_policy.hpp"
+#include "ground/archive/archive.hpp"
+#include "ground/policy/fuel_policy.hpp"
 #include "tests/support/test_run.hpp"
 
 namespace fs = std::filesystem;

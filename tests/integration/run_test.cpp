@@ -21,7 +21,7 @@
 // many command lines that way.
 #pragma GCC diagnostic ignored "-Wrestrict"
 
-#include "ground/segment/archive.hpp"
+#include "ground/archive/archive.hpp"
 #include "tests/support/test_run.hpp"
 
 namespace fs = std::filesystem;

@@ -19,7 +19,7 @@
 
 #include <gtest/gtest.h>
 
-#include "ground/segment/archive.hpp"
+#include "ground/archive/archive.hpp"
 #include "services/bus/endpoint.hpp"
 #include "services/bus/participant.hpp"
 #include "services/bus/topics.hpp"
@@ -126,13 +126,14 @@ TEST(Spoof, RoguesAreRejectedAndTheEstimatesDoNotMove) {
     // The rogues join a formation in flight (after step 5): identities are first come, first served
     // (participant.cpp), so the real spacecraft hold theirs by then.
     std::atomic<std::uint64_t> step{0};
-    bus::Participant watcher({kDomain, 112, {"tool", 112}, false, ""});
+    bus::Participant watcher({kDomain, 112, {bus::ParticipantKind::tool, 112}, false, ""});
     bus::Reader<ffsim::StepStatus> status(
         watcher, bus::topic::step_status,
         [&](const ffsim::StepStatus& s, const bus::SampleOrigin&) { step = s.step(); });
     while (!done && step < 5) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    Rogue impostor({"sc", 2}, 110, 2);  // claims sc 2, which the real sc 2 already holds
-    Rogue tool({"tool", 111}, 111, 3);  // a tool writing samples about sc 3
+    Rogue impostor({bus::ParticipantKind::spacecraft, 2}, 110,
+                   2);                                      // claims sc 2, which the real sc 2 already holds
+    Rogue tool({bus::ParticipantKind::tool, 111}, 111, 3);  // a tool writing samples about sc 3
     while (!done) {
       impostor.publish_ahead();
       tool.publish_ahead();

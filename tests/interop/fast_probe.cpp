@@ -53,7 +53,7 @@ int run_typed(const Options& o, const bus::TopicRow& row) {
   bus::ParticipantOptions po;
   po.domain_id = o.domain;
   po.participant_id = o.participant_id;
-  po.identity = {"probe", static_cast<std::uint32_t>(::getpid())};
+  po.identity = {bus::ParticipantKind::probe, static_cast<std::uint32_t>(::getpid())};
   bus::Participant participant(po);
   bus::EndpointOptions eo;
   if (row.partition == bus::PartitionRule::per_spacecraft) eo.partition = "sc/7";

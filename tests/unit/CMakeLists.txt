@@ -1,7 +1,6 @@
-add_subdirectory(scenario)
+# Unit tests, mirroring the source folders (DESIGN §2, §7).
 add_subdirectory(astro)
-add_subdirectory(bus)
+add_subdirectory(services)
 add_subdirectory(spacecraft)
-add_subdirectory(world)
 add_subdirectory(ground)
-add_subdirectory(launcher)
+add_subdirectory(app)

@@ -1,7 +1,7 @@
 // Navigation accuracy and formation keeping of the demo from the archive (issue 5, Done when): estimate vs
 // truth over the last half orbit, mean over seeds 1–5 and the three deputies, for ranging on (EKF), ranging
 // off (EKF) and ranging on (UKF). Each configuration is a real `ffsim run` (world, four spacecraft, ground)
-// read back with `ffsim analyze --json` (services/launcher/run_summary.hpp). The table is printed for the
+// read back with `ffsim analyze --json` (app/run_summary.hpp). The table is printed for the
 // record. Criteria (issue 5): LOS-to-chief RMS with ranging ≤ 1/3 of without; 3D relative-position RMS ≤ 0.6
 // × without; relative-state NEES inside its 95 % χ²(6) band on ≥ 90 % of steps; UKF position RMS ≤ 1.1 × EKF.
 // The demo runs the joint formation filter (nav.cooperative auto, spacecraft/nav/formation_navigator.hpp):

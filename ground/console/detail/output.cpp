@@ -5,7 +5,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "services/bus/error.hpp"
+#include "base/error.hpp"
 
 namespace ffsim::ground::console::detail {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "astro/assert.hpp"
+#include "base/assert.hpp"
 
 namespace ffsim::fsw::nav {
 namespace {

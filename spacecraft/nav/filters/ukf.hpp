@@ -23,7 +23,7 @@
 #include <limits>
 #include <optional>
 
-#include "astro/assert.hpp"
+#include "base/assert.hpp"
 #include "spacecraft/nav/filters/chi2_gate.hpp"
 #include "spacecraft/nav/filters/measurement.hpp"
 

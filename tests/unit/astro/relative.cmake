@@ -10,3 +10,4 @@ ffsim_add_unit_test(astro_range_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/range/r
 ffsim_add_unit_test(astro_formation_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/formation/formation_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/formation/reference_orbit_test.cpp
   DEPS ffsim_astro)
+ffsim_add_unit_test(astro_compare_case_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/compare/compare_case_test.cpp DEPS ffsim_astro)

@@ -12,11 +12,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "base/error.hpp"
 #include "ground/console/csv.hpp"
 #include "ground/console/gnuplot.hpp"
 #include "ground/console/oem.hpp"
 #include "ground/console/query_format.hpp"
-#include "services/bus/error.hpp"
 #include "tests/unit/ground/console/test_archive.hpp"
 
 namespace ffsim::ground::console {

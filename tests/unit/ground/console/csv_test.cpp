@@ -5,7 +5,7 @@
 
 #include <sstream>
 
-#include "services/bus/error.hpp"
+#include "base/error.hpp"
 
 namespace ffsim::ground::console {
 namespace {

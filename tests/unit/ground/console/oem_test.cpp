@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "services/bus/error.hpp"
+#include "base/error.hpp"
 
 namespace ffsim::ground::console {
 namespace {

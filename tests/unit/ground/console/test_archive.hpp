@@ -12,7 +12,7 @@
 #include "astro/constants.hpp"
 #include "astro/elements/orbital_elements.hpp"
 #include "astro/frames/lvlh.hpp"
-#include "ground/segment/archive.hpp"
+#include "ground/archive/archive.hpp"
 
 namespace ffsim::ground::console::test {
 

@@ -1,0 +1,15 @@
+# The ffsim command line without a network: the `astro compare` case-file parser, and the exit code of the
+# binary on a bad case file (STYLE §8: bad input → 2).
+ffsim_add_unit_test(app_astro_case_yaml_test SOURCES astro_case_yaml_test.cpp DEPS ffsim_cli)
+# How the console finds a run (runs/<id>/run.json: newest, by id or directory).
+ffsim_add_unit_test(app_run_discovery_test SOURCES run_discovery_test.cpp DEPS ffsim_cli)
+add_test(NAME app_astro_compare_bad_case_exit2
+         COMMAND sh -c "\"$0\" astro compare \"$1\"; test $? -eq 2" $<TARGET_FILE:ffsim>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/unknown_model.yaml)
+add_test(NAME app_validate_unknown_case_exit2
+         COMMAND sh -c "\"$0\" validate no-such-case; test $? -eq 2" $<TARGET_FILE:ffsim>)
+set_tests_properties(app_astro_compare_bad_case_exit2 app_validate_unknown_case_exit2
+                     PROPERTIES LABELS unit TIMEOUT 60)
+# The full ch10-maintenance year of `ffsim validate` (≈ 1.5 min in Release): label validation.
+ffsim_add_unit_test(app_ch10_maintenance_test SOURCES ch10_maintenance_test.cpp DEPS ffsim_validate ffsim_control
+  LABEL validation TIMEOUT 900)

@@ -1,0 +1,149 @@
+// Tests of app/astro_case_yaml.hpp: the `ffsim astro compare` case files (issue 3 "Done when":
+// bad input names the file, the field and the problem; STYLE §6 messages carry file:line).
+#include "app/astro_case_yaml.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+#include <string>
+
+namespace ffsim::cli {
+namespace {
+
+using astro::compare::InitKind;
+using astro::compare::ModelKind;
+
+// A valid case; tests replace one line at a time.
+const std::string kGood = R"(name: good
+title: PCO test
+constants: egm96
+truth:
+  zonal_degree: 2
+  drag: none
+chief:
+  mean_elements:
+    a_m: 7100.0e3
+    e: 0.001
+    i_deg: 70.0
+    raan_deg: 45.0
+    argp_deg: 0.0
+    mean_anomaly_deg: 0.0
+deputies:
+  - name: d1
+    relative_lvlh: {pos_m: [0, 1000, 0], vel_mps: [0.5, 0, 1.0]}
+models: [cw, ss, vadali, ga]
+duration_s: 6000
+output_step_s: 60
+)";
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto p = text.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  if (p != std::string::npos) text.replace(p, from.size(), to);
+  return text;
+}
+
+// Expects a parse_error whose message contains every fragment.
+void expect_error(const std::string& yaml, std::initializer_list<std::string> fragments) {
+  const auto r = parse_compare_case(yaml, "case.yaml");
+  ASSERT_FALSE(r.has_value()) << yaml;
+  EXPECT_EQ(r.error().code, ErrorCode::parse_error);
+  for (const auto& f : fragments)
+    EXPECT_NE(r.error().message.find(f), std::string::npos) << r.error().message;
+}
+
+TEST(AstroCaseYaml, ParsesAGoodCase) {
+  const auto r = parse_compare_case(kGood, "case.yaml");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  EXPECT_EQ(r->name, "good");
+  EXPECT_EQ(r->chief.init, InitKind::mean_elements);
+  EXPECT_DOUBLE_EQ(r->chief.elements.a_m, 7100e3);
+  EXPECT_NEAR(r->chief.elements.i_rad, 70.0 * std::numbers::pi / 180.0, 1e-15);
+  ASSERT_EQ(r->deputies.size(), 1u);
+  EXPECT_EQ(r->deputies[0].init, InitKind::relative_lvlh);
+  EXPECT_DOUBLE_EQ(r->deputies[0].rel_lvlh(1), 1000.0);
+  EXPECT_DOUBLE_EQ(r->deputies[0].rel_lvlh(5), 1.0);
+  ASSERT_EQ(r->models.size(), 4u);
+  EXPECT_EQ(r->models[3], ModelKind::ga);
+  EXPECT_DOUBLE_EQ(r->duration_s, 6000.0);
+}
+
+TEST(AstroCaseYaml, DurationInOrbitsUsesTheChiefPeriod) {
+  const auto r = parse_compare_case(replace(kGood, "duration_s: 6000", "duration_orbits: 2"), "case.yaml");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  const double t = 2.0 * std::numbers::pi * std::sqrt(std::pow(7100e3, 3) / 3.986004415e14);
+  EXPECT_NEAR(r->duration_s, 2.0 * t, 1e-6);
+}
+
+TEST(AstroCaseYaml, UnknownModelNamesFileLineAndField) {
+  // models is on line 18 of kGood; the second entry is the bad one.
+  expect_error(replace(kGood, "[cw, ss, vadali, ga]", "[cw, warp, vadali]"),
+               {"case.yaml:18:", "models[1]", "unknown model 'warp'", "known:"});
+}
+
+TEST(AstroCaseYaml, NegativeDuration) {
+  expect_error(replace(kGood, "duration_s: 6000", "duration_s: -10"), {"case.yaml:19:", "duration_s", "> 0"});
+}
+
+TEST(AstroCaseYaml, EccentricityAtLeastOne) {
+  expect_error(replace(kGood, "e: 0.001", "e: 1.2"), {"case.yaml:10:", "chief.mean_elements.e", "[0, 1)"});
+}
+
+TEST(AstroCaseYaml, MissingField) {
+  expect_error(replace(kGood, "    a_m: 7100.0e3\n", ""),
+               {"case.yaml:", "chief.mean_elements.a_m", "missing field"});
+  expect_error(replace(kGood, "output_step_s: 60\n", ""), {"output_step_s", "missing field"});
+  expect_error(replace(kGood, "    relative_lvlh: {pos_m: [0, 1000, 0], vel_mps: [0.5, 0, 1.0]}\n", ""),
+               {"deputies[0]", "missing field: the initial state"});
+}
+
+TEST(AstroCaseYaml, UnknownKey) {
+  expect_error(replace(kGood, "  drag: none", "  dragg: none"),
+               {"case.yaml:6:", "truth.dragg", "unknown key"});
+}
+
+TEST(AstroCaseYaml, WrongType) {
+  expect_error(replace(kGood, "i_deg: 70.0", "i_deg: seventy"),
+               {"case.yaml:11:", "chief.mean_elements.i_deg", "expected a number, got 'seventy'"});
+  expect_error(replace(kGood, "pos_m: [0, 1000, 0]", "pos_m: [0, 1000]"),
+               {"deputies[0].relative_lvlh.pos_m", "3 numbers"});
+  expect_error(replace(kGood, "zonal_degree: 2", "zonal_degree: [2]"), {"truth.zonal_degree", "integer"});
+}
+
+TEST(AstroCaseYaml, OtherChecks) {
+  expect_error(replace(kGood, "zonal_degree: 2", "zonal_degree: 7"),
+               {"truth.zonal_degree", "0 (two-body) or 2..6"});
+  expect_error(replace(kGood, "drag: none", "drag: jacchia"), {"truth.drag", "unknown drag model"});
+  expect_error(replace(kGood, "constants: egm96", "constants: wgs84"),
+               {"constants", "unknown constants set"});
+  expect_error(replace(kGood, "duration_s: 6000", "duration_s: 6000\nduration_orbits: 1"), {"not both"});
+  expect_error("name: [unclosed", {"case.yaml:", "YAML syntax"});
+  expect_error("- just\n- a list\n", {"(top level)", "mapping"});
+}
+
+TEST(AstroCaseYaml, ShippedCasesParse) {
+  // Every scenarios/cases/*.yaml parses (FFSIM_SOURCE_DIR is set by ffsim_add_unit_test).
+  const char* src = std::getenv("FFSIM_SOURCE_DIR");
+  ASSERT_NE(src, nullptr);
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(src) / "scenarios/cases")) {
+    if (e.path().extension() != ".yaml") continue;
+    const auto r = load_compare_case(e.path().string());
+    EXPECT_TRUE(r.has_value()) << (r ? "" : r.error().message);
+    ++n;
+  }
+  EXPECT_GE(n, 3);
+}
+
+TEST(AstroCaseYaml, MissingFileIsAnIoError) {
+  const auto r = load_compare_case("/nonexistent/case.yaml");
+  ASSERT_FALSE(r.has_value());
+  EXPECT_EQ(r.error().code, ErrorCode::io_error);
+  EXPECT_NE(r.error().message.find("/nonexistent/case.yaml"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ffsim::cli

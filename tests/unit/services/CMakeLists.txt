@@ -1,0 +1,3 @@
+add_subdirectory(bus)
+add_subdirectory(scenario)
+add_subdirectory(world)

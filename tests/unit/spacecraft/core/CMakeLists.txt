@@ -1,0 +1,1 @@
+ffsim_add_unit_test(flight_core_test SOURCES flight_core_test.cpp DEPS ffsim_flight_core)
