@@ -10,6 +10,7 @@
 
 #include "astro/formation/lvlh_formations.hpp"
 #include "astro/frames/lvlh.hpp"
+#include "astro/packed_covariance.hpp"
 #include "astro/relative/cw.hpp"
 #include "astro/relative/nonlinear.hpp"
 #include "ground/archive/archive.hpp"
@@ -89,11 +90,7 @@ std::optional<astro::Vec3> reference_position(const scenario::Scenario& s,
 }
 
 astro::Mat6 unpack_cov(const std::vector<std::string>& r, std::size_t first) {
-  astro::Mat6 p;
-  std::size_t k = first;
-  for (int i = 0; i < 6; ++i)
-    for (int j = i; j < 6; ++j) p(i, j) = p(j, i) = num(r[k++]);
-  return p;
+  return astro::unpack_upper_with([&](std::size_t n) { return num(r[first + n]); });
 }
 
 std::string cov_columns() {

@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "astro/packed_covariance.hpp"
+
 namespace ffsim::ground::columns {
 namespace {
 
@@ -39,14 +41,13 @@ std::string element_name(std::string_view base, std::size_t i, std::size_t n) {
     }
     return std::string(base) + '_' + kAxis[i];
   }
-  if (n == 21 && ends_with(base, "cov")) {  // upper triangle of a 6x6 matrix, row-major
-    std::size_t row = 0;
-    std::size_t k = i;
-    while (k >= 6 - row) {
-      k -= 6 - row;
-      ++row;
+  if (n == astro::kPackedCov6 && ends_with(base, "cov")) {  // astro/packed_covariance.hpp
+    for (std::size_t row = 0; row < 6; ++row) {
+      for (std::size_t col = row; col < 6; ++col) {
+        if (astro::packed_upper_index(row, col) == i)
+          return std::string(base) + '_' + std::to_string(row) + std::to_string(col);
+      }
     }
-    return std::string(base) + '_' + std::to_string(row) + std::to_string(row + k);
   }
   return std::string(base) + '_' + std::to_string(i);
 }

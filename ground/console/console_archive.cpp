@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 
+#include "astro/packed_covariance.hpp"
 #include "base/error.hpp"
 #include "ground/console/csv.hpp"
 #include "ground/console/detail/output.hpp"
@@ -24,10 +25,6 @@ namespace {
 constexpr double kKmPerM = 1e-3;
 constexpr double kKm2PerM2 = 1e-6;
 constexpr std::size_t kCsvPageRows = 10000;
-constexpr std::array<std::size_t, 6> kCovDiag = {0, 6, 11, 15, 18, 20};  // (i,i) in the upper triangle
-
-// Index of (i, j), i ≤ j, in the 21-value upper triangle of a 6x6 matrix, row-major.
-std::size_t upper_index(std::size_t i, std::size_t j) { return i * 6 - i * (i - 1) / 2 + (j - i); }
 
 std::vector<std::string> bookkeeping_tables() { return {"run_info", "archive_watermark"}; }
 
@@ -360,7 +357,8 @@ CsvFile ConsoleArchive::write_nav_csv(const CsvOptions& o, const std::string& fi
 
   const auto sigmas = [](const std::array<double, 21>& cov, std::size_t first) {
     astro::Vec3 s;
-    for (std::size_t i = 0; i < 3; ++i) s[static_cast<Eigen::Index>(i)] = std::sqrt(cov[kCovDiag[first + i]]);
+    for (std::size_t i = 0; i < 3; ++i)
+      s[static_cast<Eigen::Index>(i)] = std::sqrt(cov[astro::packed_upper_index(first + i, first + i)]);
     return s;
   };
 
@@ -527,7 +525,8 @@ OemExport ConsoleArchive::export_oem(const OemOptions& o) const {
           c.ref_frame = "EME2000";
           std::size_t k = 0;
           for (std::size_t i = 0; i < 6; ++i) {
-            for (std::size_t j = 0; j <= i; ++j) c.lower[k++] = n.abs_cov[upper_index(j, i)] * kKm2PerM2;
+            for (std::size_t j = 0; j <= i; ++j)
+              c.lower[k++] = n.abs_cov[astro::packed_upper_index(j, i)] * kKm2PerM2;
           }
           cov.push_back(c);
         }

@@ -29,6 +29,7 @@
 #include "ground/policy/operator_command.hpp"
 #include "ground/policy/slots.hpp"
 #include "services/bus/endpoint.hpp"
+#include "services/bus/readmission.hpp"
 #include "services/bus/ready.hpp"
 #include "services/bus/recorder.hpp"
 
@@ -440,7 +441,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   // A resumed ground decides from the first decision step whose telemetry it is sure to get whole (its
   // readers matched at Ready; the world takes it back into the barrier a decision period after that Ready).
   std::uint64_t next_decision = 0;
-  if (o.resume && period > 0) next_decision = (resume_step / period + 2) * period;
+  if (o.resume && period > 0) next_decision = bus::ground_readmission_step(resume_step, period);
   if (period > 0) decision_due = next_decision;
   std::uint64_t last_commit_step = 0;
   const auto publish_watermarks = [&](const std::vector<Watermark>& moved) {

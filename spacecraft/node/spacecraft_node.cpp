@@ -12,6 +12,7 @@
 #include <fmt/core.h>
 #include <spdlog/spdlog.h>
 
+#include "astro/packed_covariance.hpp"
 #include "services/bus/endpoint.hpp"
 #include "services/bus/playback.hpp"
 #include "services/bus/ready.hpp"
@@ -30,21 +31,6 @@ template <class A>
 void put3(A& a, const astro::Vec3& v) {
   for (int i = 0; i < 3; ++i) a[i] = v[i];
 }
-// Covariances travel as the upper triangle, row-major (idl/formation.idl).
-template <class A>
-void put_cov(A& a, const astro::Mat6& p) {
-  int n = 0;
-  for (int i = 0; i < 6; ++i)
-    for (int j = i; j < 6; ++j) a[n++] = p(i, j);
-}
-template <class A>
-astro::Mat6 cov_of(const A& a) {
-  astro::Mat6 p;
-  int n = 0;
-  for (int i = 0; i < 6; ++i)
-    for (int j = i; j < 6; ++j) p(i, j) = p(j, i) = a[n++];
-  return p;
-}
 
 nav::GnssFix from_wire(const ffsim::GnssFix& g) {
   return {g.valid(), g.t(), vec3(g.pos_eci_m()), vec3(g.vel_eci_mps())};
@@ -58,11 +44,11 @@ PeerReport peer_report(const ffsim::NavState& n) {
   p.abs_valid = n.abs_valid();
   p.abs.pos_eci_m = vec3(n.abs_pos_eci_m());
   p.abs.vel_eci_mps = vec3(n.abs_vel_eci_mps());
-  p.abs_cov = cov_of(n.abs_cov());
+  p.abs_cov = astro::unpack_upper(n.abs_cov());
   p.rel_valid = n.rel_valid();
   p.chief_id = n.chief_id();
   p.rel_lvlh << vec3(n.rel_pos_lvlh_m()), vec3(n.rel_vel_lvlh_mps());
-  p.rel_cov = cov_of(n.rel_cov());
+  p.rel_cov = astro::unpack_upper(n.rel_cov());
   p.range_bias_m = n.range_bias_m();
   p.burn_dv_lvlh_mps = vec3(n.burn_dv_lvlh_mps());
   for (const auto& l : n.links())
@@ -366,13 +352,13 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     ns.abs_valid(out->nav.abs_valid);
     put3(ns.abs_pos_eci_m(), out->nav.abs.pos_eci_m);
     put3(ns.abs_vel_eci_mps(), out->nav.abs.vel_eci_mps);
-    put_cov(ns.abs_cov(), out->nav.abs_cov);
+    astro::pack_upper(out->nav.abs_cov, ns.abs_cov());
     ns.rel_valid(out->nav.rel_valid);
     ns.chief_id(in.chief_id);
     ns.chief_epoch(in.chief_epoch);
     put3(ns.rel_pos_lvlh_m(), out->nav.rel_lvlh.head<3>());
     put3(ns.rel_vel_lvlh_mps(), out->nav.rel_lvlh.tail<3>());
-    put_cov(ns.rel_cov(), out->nav.rel_cov);
+    astro::pack_upper(out->nav.rel_cov, ns.rel_cov());
     ns.range_bias_m(out->nav.range_bias_m);
     put3(ns.burn_dv_lvlh_mps(), out->burn ? out->burn->dv_lvlh_mps : astro::Vec3::Zero());
     (chief_nav_writer && chief_id == self ? *chief_nav_writer : nav_writer).write(ns);

@@ -15,6 +15,7 @@
 #include "services/bus/endpoint.hpp"
 #include "services/bus/error.hpp"
 #include "services/bus/playback.hpp"
+#include "services/bus/readmission.hpp"
 #include "services/bus/ready.hpp"
 #include "services/bus/step_buffer.hpp"
 #include "services/world/core/world_core.hpp"
@@ -345,7 +346,7 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
     if (!ground_present && o.expect_ground && period > 0 && !readmit_at && !lost.ground()) {
       if (const auto r = ready.ready_of({bus::ParticipantKind::ground, 0});
           r && r->ground_session() > barrier_session) {
-        readmit_at = (k / period + 2) * period;
+        readmit_at = bus::ground_readmission_step(k, period);
         barrier_session = r->ground_session();
         spdlog::warn("ground session {} is back k={}: in the barrier from step {}", barrier_session, k,
                      *readmit_at);

@@ -11,3 +11,4 @@ ffsim_add_unit_test(astro_formation_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/for
   ${CMAKE_CURRENT_SOURCE_DIR}/formation/reference_orbit_test.cpp
   DEPS ffsim_astro)
 ffsim_add_unit_test(astro_compare_case_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/compare/compare_case_test.cpp DEPS ffsim_astro)
+ffsim_add_unit_test(astro_packed_covariance_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/packed_covariance_test.cpp DEPS ffsim_astro)
