@@ -139,15 +139,19 @@ TEST_F(ConsoleLive, ModeSafeIsCommandedFromTheNextDecisionStep) {
   safe_effective_ = j["effective_step"];
   EXPECT_EQ(safe_effective_ % 60, 1u) << "a decision step (period 60) + 1";
   // Housekeeping shows it once the run is past the effective step.
-  for (int i = 0; i < 100; ++i) {
+  bool seen_past_effective = false;
+  for (int i = 0; i < 100 && !seen_past_effective; ++i) {
     const auto s = json_of(console("status --json"));
     if (s["step"].get<std::uint64_t>() > safe_effective_ + 5) {
+      seen_past_effective = true;
       for (const auto& sc : s["spacecraft"])
         EXPECT_EQ(sc["mode"], sc["sc_id"] == 3 ? "safe" : "keep") << "sc " << sc["sc_id"];
-      break;
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
+  ASSERT_TRUE(seen_past_effective) << "the run never got 5 steps past the safe command's effective step "
+                                   << safe_effective_ << " within 10 s";
   // A spacecraft in safe mode is no chief candidate.
   const auto c = console("chief assign 3");
   EXPECT_EQ(c.exit_code, 1) << c.output;

@@ -533,7 +533,9 @@ TEST(Run, KeepOutApproachSafesTheClosingSpacecraft) {
   const auto ev = a.query("SELECT step, detail FROM event WHERE kind = 'keep_out'", 0);
   ASSERT_EQ(ev.rows.size(), 1u) << "one event while the pair stays in alert";
   EXPECT_EQ(ev.rows[0][0], "60");
-  EXPECT_NE(ev.rows[0][1].find("1"), std::string::npos) << ev.rows[0][1];
+  EXPECT_EQ(ev.rows[0][1].rfind("keep-out sc 1-sc 4: predicted ", 0), 0u) << ev.rows[0][1];
+  EXPECT_NE(ev.rows[0][1].find("< 105.0 m"), std::string::npos) << ev.rows[0][1];
+  EXPECT_NE(ev.rows[0][1].find("; sc 4 closing"), std::string::npos) << ev.rows[0][1];
   const auto cmd = a.query("SELECT sc_id, kind, effective_step, status FROM command", 0);
   ASSERT_EQ(cmd.rows.size(), 1u) << "sc 4 commanded once";
   EXPECT_EQ(cmd.rows[0], (std::vector<std::string>{"4", "1", "61", "2"}));  // CMD_MODE_SAFE, ACK_COMPLETED

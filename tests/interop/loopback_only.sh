@@ -3,7 +3,7 @@
 # a dummy interface with an address and MULTICAST (a dummy interface delivers nothing anywhere). A Fast DDS
 # participant (ffsim topic echo) and a Cyclone participant (the probe) talk for 5 s; then
 #   - every UDP socket of theirs is bound to 127.0.0.1 (Cyclone's receive sockets: see below),
-#   - /proc/net/igmp shows no group joined beyond the all-hosts group the kernel joins by itself,
+#   - while both are alive, /proc/net/igmp shows no group joined beyond the all-hosts group the kernel joins,
 #   - the dummy interface's tx_packets did not grow.
 # usage: loopback_only.sh BIN_DIR
 set -u
@@ -58,12 +58,16 @@ for i in $fast_inodes $cyclone_inodes; do
     echo "IPv6 UDP socket $i"; bad=1
   fi
 done
+# Groups other than 224.0.0.1 (010000E0, joined by the kernel on every multicast interface), read while both
+# participants are alive: a group is left when its socket closes, so reading after they exit would prove nothing.
+alive=0
+kill -0 "$echo_pid" 2>/dev/null && kill -0 "${pids[0]}" 2>/dev/null && alive=1
+groups=$(awk 'NF == 4 && $1 ~ /^[0-9A-F]{8}$/ {print $1}' /proc/net/igmp | grep -v '^010000E0$' || true)
+[ "$alive" = 1 ] || { echo "a participant exited before the multicast check"; bad=1; }
+if [ -n "$groups" ]; then echo "multicast groups joined: $groups"; cat /proc/net/igmp; bad=1; fi
 wait "$echo_pid"
 echo "UDP sockets checked: $count"
 [ -n "$fast_inodes" ] && [ -n "$cyclone_inodes" ] || { echo "no sockets found: the check saw nothing"; bad=1; }
-# Groups other than 224.0.0.1 (010000E0, joined by the kernel on every multicast interface).
-groups=$(awk 'NF == 4 && $1 ~ /^[0-9A-F]{8}$/ {print $1}' /proc/net/igmp | grep -v '^010000E0$' || true)
-if [ -n "$groups" ]; then echo "multicast groups joined: $groups"; cat /proc/net/igmp; bad=1; fi
 tx_after=$(tx_packets)
 echo "$dev tx_packets before=$tx_before after=$tx_after"
 [ "$tx_after" -eq "$tx_before" ] || bad=1

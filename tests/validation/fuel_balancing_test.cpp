@@ -74,10 +74,11 @@ TEST(FuelBalancing, ChiefRotationEvensTheLeaderFollowersFuel) {
   int code = -1;
   const auto swaps =
       shell(kBinary + "/bin/ffsim console archive query --file " + (tmp.path() / "rotating.db").string() +
-                " \"SELECT COUNT(*) FROM chief_assignment WHERE reason = 'fuel balance'\"",
+                " \"SELECT COUNT(*) FROM chief_assignment WHERE reason = 'fuel balance'\" --json",
             code);
-  EXPECT_EQ(code, 0) << swaps;
-  EXPECT_EQ(swaps.find("\n0\n"), std::string::npos) << "at least one swap\n" << swaps;
+  ASSERT_EQ(code, 0) << swaps;
+  const auto doc = nlohmann::json::parse(swaps.substr(swaps.find('{')));
+  EXPECT_GE(doc.at("rows").at(0).at(0).get<int>(), 1) << "at least one swap\n" << swaps;
 }
 
 TEST(FuelBalancing, ChiefRotationOnAPcoIsDeclinedWithItsReason) {

@@ -44,20 +44,30 @@ struct Figures {
   int n = 0;
 };
 
-Figures run_config(const fs::path& tmp, const std::string& name, const std::string& sets) {
+// Seeds 1–5 of `scenario` (under scenarios/) with `sets`, averaged over every deputy of every run. Each
+// deputy's analysis window must hold every step from its start to the end (truth_rows per spacecraft = steps):
+// a step whose estimate or truth went missing would silently shrink the average.
+Figures run_config(const fs::path& tmp, const std::string& name, const std::string& sets,
+                   const std::string& scenario = "demo.yaml") {
   Figures f;
   for (int seed = 1; seed <= 5; ++seed) {
     const auto archive = tmp / (name + "-" + std::to_string(seed) + ".db");
     int code = -1;
-    const auto log = shell(kBinary + "/bin/ffsim run " + kSource + "/scenarios/demo.yaml --set seed=" +
-                               std::to_string(seed) + " " + sets + " --runs-dir " + (tmp / "runs").string() +
-                               " --archive " + archive.string() + " 2>&1",
+    const auto log = shell(kBinary + "/bin/ffsim run " + kSource + "/scenarios/" + scenario +
+                               " --set seed=" + std::to_string(seed) + " " + sets + " --runs-dir " +
+                               (tmp / "runs").string() + " --archive " + archive.string() + " 2>&1",
                            code);
     EXPECT_EQ(code, 0) << log;
     const auto out = shell(kBinary + "/bin/ffsim analyze --json " + archive.string(), code);
     EXPECT_EQ(code, 0) << out;
     for (const auto& sc : nlohmann::json::parse(out)) {
       if (!sc.contains("nav")) continue;
+      const auto steps = sc["truth_rows"].get<std::int64_t>();
+      const double from_t_s = sc["nav"]["from_t_s"].get<double>();
+      const double dt_s = 1.0;  // both scenarios run at dt = 1 s
+      const auto first = static_cast<std::int64_t>(std::ceil(from_t_s / dt_s - 1e-9));
+      EXPECT_EQ(sc["nav"]["samples"].get<std::int64_t>(), steps - first)
+          << name << " seed " << seed << " sc " << sc["sc_id"] << ": window from t = " << from_t_s << " s";
       f.los_rms_m += sc["nav"]["los_rms_m"].get<double>();
       f.pos_rms_m += sc["nav"]["pos_rms_m"].get<double>();
       f.nees_in_band += sc["nav"]["nees_in_band"].get<double>();
@@ -91,11 +101,30 @@ TEST(NavAccuracy, DemoRangingEkfUkf) {
                 f.nees_in_band);
   std::printf("LOS on/off %.3f (≤ 1/3)  3D on/off %.3f (≤ 0.6)  UKF/EKF 3D %.3f (≤ 1.1)\n",
               on.los_rms_m / off.los_rms_m, on.pos_rms_m / off.pos_rms_m, ukf.pos_rms_m / on.pos_rms_m);
+  // Absolute levels (issue 15): within 1.5 × what the joint filter gave when it was built (DESIGN §5: LOS 1.7 mm,
+  // 3D 7.7 mm, mean of seeds 1–5 and the three deputies). The ratios alone would pass if both grew together.
+  EXPECT_LE(on.los_rms_m, 1.5 * 1.7e-3);
+  EXPECT_LE(on.pos_rms_m, 1.5 * 7.7e-3);
   EXPECT_LE(on.los_rms_m, off.los_rms_m / 3.0);
   EXPECT_LE(on.pos_rms_m, 0.6 * off.pos_rms_m);
   EXPECT_GE(on.nees_in_band, 0.9);
   EXPECT_GE(ukf.nees_in_band, 0.9);
   EXPECT_LE(ukf.pos_rms_m, 1.1 * on.pos_rms_m);
+}
+
+// Above four deputies every deputy runs its own relative filter on the chief's data alone (DESIGN §5, the
+// per-deputy filter): a chief and seven deputies (scenarios/pco-eight.yaml, the demo's orbit and sensors),
+// seeds 1–5, last half orbit. Levels within 1.5 × what it gave when the chief-only rule was measured (DESIGN §5:
+// LOS 9.06 mm, 3D 16.6 mm), and its NEES in the 95 % band as the demo's.
+TEST(NavAccuracy, PerDeputyFilterChiefAndSevenDeputies) {
+  Tmp tmp;
+  const Figures f = run_config(tmp.dir, "eight", "", "pco-eight.yaml");
+  ASSERT_EQ(f.n, 35) << "5 seeds × 7 deputies";
+  std::printf("per-deputy filter, 7 deputies: LOS RMS %.4f m  3D RMS %.4f m  NEES mean %.2f  in band %.3f\n",
+              f.los_rms_m, f.pos_rms_m, f.nees_mean, f.nees_in_band);
+  EXPECT_LE(f.los_rms_m, 1.5 * 9.06e-3);
+  EXPECT_LE(f.pos_rms_m, 1.5 * 16.6e-3);
+  EXPECT_GE(f.nees_in_band, 0.9);
 }
 
 namespace {
