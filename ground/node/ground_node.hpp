@@ -1,14 +1,16 @@
 #pragma once
-// ffsim-ground's DDS shell (DESIGN §1, §4, §5, §6): it archives everything to SQLite, publishes the
-// scenario's ChiefAssignment (epoch 1) and FormationGuidance (version 1) at step 0, and is a barrier member
-// every ground.decision_period_steps. At a decision step: health, the chief (lost → a new one), the
-// operator's requests and the scenario's ground commands (operator_command.hpp), keep-out (safe-mode
-// commands). The policies are pure (ground/segment); this file wires them to topics.
-//   topics written: ffsim/ground/chief, ffsim/ground/guidance, ffsim/ground/command (partition sc/<id>),
-//                   ffsim/console/reply, ffsim/sim/ground_step, ffsim/ground/watermark, ffsim/sim/ready
-//   topics read (archive readers, keep-all): ffsim/tm/housekeeping, ffsim/formation/nav (range links
-//                   included), ffsim/sim/truth, ffsim/tm/maneuver, ffsim/tm/ack, ffsim/sim/step_status;
-//                   and ffsim/console/request
+// ffsim-ground's DDS shell (DESIGN §1, §4, §5, §6): it archives everything to SQLite, publishes the chief
+// (epoch 1) and every FormationGuidance (version 1) at step 0, and is a barrier member every
+// ground.decision_period_steps. At a decision step it hands the snapshot and the operator's requests to the
+// pure GroundCore (ground/core/ground_core.hpp), writes and archives its decisions (wire.hpp converts), waits
+// for their acknowledgment and writes GroundStep.
+//   topics written: ffsim/ground/chief, ffsim/ground/guidance, ffsim/ground/command (one writer per
+//                   spacecraft, partition sc/<id>), ffsim/console/reply, ffsim/sim/ground_step,
+//                   ffsim/ground/watermark, ffsim/sim/ready
+//   topics read (archive readers, keep-all): ffsim/tm/housekeeping, ffsim/formation/nav (partitions sc/*,
+//                   range links included), ffsim/sim/truth, ffsim/tm/maneuver, ffsim/tm/ack (partitions sc/*),
+//                   ffsim/sim/step_status; the replays to a resumed ground ffsim/tm/playback/housekeeping,
+//                   …/nav, …/maneuver, …/truth, …/step_status; and ffsim/console/request
 #include <atomic>
 #include <cstdint>
 #include <string>

@@ -64,6 +64,7 @@ TEST(Run, DemoCompletesWithCompleteTables) {
   EXPECT_EQ(count(a, "SELECT COUNT(DISTINCT step) FROM housekeeping"), steps);
   EXPECT_EQ(count(a, "SELECT COUNT(*) FROM chief_assignment WHERE epoch = 1 AND reason = 'initial'"), 1);
   EXPECT_EQ(count(a, "SELECT COUNT(*) FROM guidance WHERE version = 1"), n);
+  EXPECT_EQ(a.run_info().at("deterministic"), "1") << "no wall-clock bound fired";
   EXPECT_EQ(a.integrity_check(), "ok");
   // run.json names the domain, the pids and the archive.
   bool found = false;
@@ -200,6 +201,7 @@ TEST(Run, StalledDeputyIsDroppedAndExitsThreeWhenItWakes) {
   EXPECT_NE(last[0].find("\"id\":3"), std::string::npos) << last[0];
   EXPECT_NE(last[0].find("\"reason\":1"), std::string::npos) << "DROP_TIMEOUT: " << last[0];
   EXPECT_EQ(last[1], "0") << "a wall-clock bound fired: the run is not deterministic";
+  EXPECT_EQ(a.run_info().at("deterministic"), "0") << "run_info follows the world's StepStatus";
 }
 
 namespace {

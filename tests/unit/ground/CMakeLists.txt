@@ -1,4 +1,6 @@
 # Unit tests of ground/, without DDS.
 add_subdirectory(archive)
 add_subdirectory(policy)
+add_subdirectory(core)
+add_subdirectory(node)
 add_subdirectory(console)
