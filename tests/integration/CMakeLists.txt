@@ -6,6 +6,9 @@ add_dependencies(run_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)
 ffsim_add_dds_test(console_offline_test SOURCES console_offline_test.cpp
   DEPS ffsim_console_archive nlohmann_json::nlohmann_json TIMEOUT 600)
 add_dependencies(console_offline_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)
+# ffsim-ground --resume on a corrupt run_info: a clear error, exit 1 (it stops before any participant).
+ffsim_add_dds_test(ground_resume_test SOURCES ground_resume_test.cpp DEPS ffsim_archive TIMEOUT 60)
+add_dependencies(ground_resume_test ffsim-ground)
 # Rogue participants spoofing sc_ids with NaN and 1 km-off values during a run: rejected, estimates unmoved.
 ffsim_add_dds_test(spoof_test SOURCES spoof_test.cpp DEPS ffsim_archive ffsim_bus TIMEOUT 300)
 add_dependencies(spoof_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)
