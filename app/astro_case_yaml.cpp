@@ -5,14 +5,16 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
-#include <initializer_list>
 #include <numbers>
 #include <sstream>
-#include <string_view>
+#include <string>
+#include <vector>
 
 #include "astro/constants.hpp"
 #include "astro/elements/anomaly.hpp"
+#include "services/scenario/yaml_reader.hpp"
 
 namespace ffsim::cli {
 namespace {
@@ -20,298 +22,207 @@ namespace {
 using astro::compare::CompareCase;
 using astro::compare::InitKind;
 using astro::compare::SpacecraftCase;
+using scenario::yaml::Diagnostics;
+using scenario::yaml::MapReader;
+using scenario::yaml::Range;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-struct ParseFailure {
-  std::string message;
-};
+std::vector<std::string> constants_names() {
+  std::vector<std::string> out;
+  for (const auto* c : astro::kAllEarthConstants) out.emplace_back(c->name);
+  return out;
+}
 
-class CaseParser {
- public:
-  explicit CaseParser(std::string file) : file_(std::move(file)) {}
+astro::Vec3 vec(const double (&v)[3]) { return {v[0], v[1], v[2]}; }
 
-  CompareCase parse(const YAML::Node& root) {
-    expect_map(root, "(top level)");
-    check_keys(root, "",
-               {"name", "title", "source", "epoch", "constants", "truth", "chief", "deputies", "models",
-                "duration_s", "duration_orbits", "output_step_s"});
-    CompareCase c;
-    c.name = get_string(required(root, "name", ""), "name");
-    if (auto n = root["title"]) c.title = get_string(n, "title");
-    if (auto n = root["source"]) c.source = get_string(n, "source");
-    if (auto n = root["epoch"]) {
-      auto e = astro::time::Epoch::parse_iso8601(get_string(n, "epoch"));
-      if (!e) fail(n, "epoch", e.error().message);
+// `constants`: a set's name, or {base: NAME, mu_m3ps2, radius_m, j2..j6, omega_radps} over that set.
+astro::EarthConstants read_constants(MapReader& top) {
+  const YAML::Node n = top.node("constants");
+  if (!n.IsDefined()) return astro::kEgm96;
+  const auto by_name = [](const std::string& name) { return *astro::earth_constants_by_name(name); };
+  if (n.IsScalar()) {
+    std::string name = "egm96";
+    // node() above marked the key; one_of reads the same scalar again.
+    return top.one_of("constants", name, constants_names()) ? by_name(name) : astro::kEgm96;
+  }
+  MapReader m(top.diagnostics(), n, "constants", top.mark_of("constants"));
+  std::string base = "egm96";
+  m.one_of("base", base, constants_names(), true);
+  astro::EarthConstants c = by_name(base);
+  m.number("mu_m3ps2", c.mu_m3ps2, Range::positive());
+  m.number("radius_m", c.radius_m, Range::positive());
+  m.number("omega_radps", c.omega_radps);
+  for (std::size_t k = 2; k <= 6; ++k) m.number(fmt::format("j{}", k), c.j[k]);
+  m.finish();
+  c.name = "custom";
+  return c;
+}
+
+void read_truth(MapReader& top, CompareCase& c) {
+  if (!top.has("truth")) return top.missing("truth");
+  MapReader t = top.child("truth");
+  std::int64_t z = c.truth.zonal_degree;
+  if (t.integer("zonal_degree", z, INT64_MIN, INT64_MAX, true)) {
+    if (z < 0 || z == 1 || z > 6) t.error("zonal_degree", fmt::format("{}: must be 0 (two-body) or 2..6", z));
+    c.truth.zonal_degree = static_cast<int>(z);
+  }
+  t.enumeration("drag", c.truth.drag,
+                {{"none", astro::force::DragModel::none},
+                 {"exponential", astro::force::DragModel::exponential},
+                 {"harris-priester", astro::force::DragModel::harris_priester}});
+  t.number("cd_area_over_mass_m2pkg", c.truth.cd_area_over_mass_m2pkg, Range::non_negative());
+  std::string preset = "default";
+  if (t.one_of("preset", preset, {"default", "precise"})) c.truth.precise = preset == "precise";
+  t.finish();
+}
+
+astro::elements::ClassicalElements read_elements(MapReader& m) {
+  astro::elements::ClassicalElements el;
+  m.number("a_m", el.a_m, Range::positive(), true);
+  m.number("e", el.e, Range::half_open(0.0, 1.0), true);  // elliptic orbits only
+  m.angle_deg("i_deg", el.i_rad, Range::any(), true);
+  m.angle_deg("raan_deg", el.raan_rad);
+  m.angle_deg("argp_deg", el.argp_rad);
+  if (m.has("mean_anomaly_deg") && m.has("true_anomaly_deg"))
+    m.error("true_anomaly_deg", "give mean_anomaly_deg or true_anomaly_deg, not both");
+  m.angle_deg("mean_anomaly_deg", el.mean_anomaly_rad);
+  double f = 0.0;
+  if (m.angle_deg("true_anomaly_deg", f)) el.mean_anomaly_rad = astro::elements::mean_from_true(f, el.e);
+  m.finish();
+  return el;
+}
+
+void read_pos_vel(MapReader& m, astro::Vec3& pos, astro::Vec3& vel) {
+  double p[3] = {0, 0, 0}, v[3] = {0, 0, 0};
+  m.vec3("pos_m", p, true);
+  m.vec3("vel_mps", v, true);
+  m.finish();
+  pos = vec(p);
+  vel = vec(v);
+}
+
+SpacecraftCase read_spacecraft(MapReader& s, bool deputy) {
+  SpacecraftCase sc;
+  s.string("name", sc.name);
+  s.number("mass_kg", sc.mass_kg, Range::positive());
+  double cda = 0.0;
+  if (s.number("cd_area_over_mass_m2pkg", cda, Range::non_negative())) sc.cd_area_over_mass_m2pkg = cda;
+  std::vector<std::string> kinds = {"osculating_elements", "mean_elements", "eci"};
+  if (deputy) kinds.push_back("relative_lvlh");
+  int given = 0;
+  for (const auto& k : kinds) given += s.has(k) ? 1 : 0;
+  const std::string choices = fmt::format("{}", fmt::join(kinds, ", "));
+  if (given == 0)
+    s.diagnostics().error(s.mark(), s.path(), "missing required field: the initial state (" + choices + ")");
+  if (given > 1)
+    s.diagnostics().error(s.mark(), s.path(), "give exactly one initial state (" + choices + ")");
+  if (s.has("osculating_elements")) {
+    sc.init = InitKind::osculating_elements;
+    auto m = s.child("osculating_elements");
+    sc.elements = read_elements(m);
+  }
+  if (s.has("mean_elements")) {
+    sc.init = InitKind::mean_elements;
+    auto m = s.child("mean_elements");
+    sc.elements = read_elements(m);
+  }
+  if (s.has("eci")) {
+    sc.init = InitKind::eci;
+    auto m = s.child("eci");
+    read_pos_vel(m, sc.eci.pos_eci_m, sc.eci.vel_eci_mps);
+  }
+  if (deputy && s.has("relative_lvlh")) {
+    sc.init = InitKind::relative_lvlh;
+    astro::Vec3 p, w;
+    auto m = s.child("relative_lvlh");
+    read_pos_vel(m, p, w);
+    sc.rel_lvlh << p, w;
+  }
+  s.finish();
+  return sc;
+}
+
+double chief_semimajor_axis(const CompareCase& c) {
+  if (c.chief.init != InitKind::eci) return c.chief.elements.a_m;
+  const double r = c.chief.eci.pos_eci_m.norm(), v2 = c.chief.eci.vel_eci_mps.squaredNorm();
+  return 1.0 / (2.0 / r - v2 / c.earth.mu_m3ps2);  // vis-viva
+}
+
+CompareCase read_case(Diagnostics& diag, const YAML::Node& root) {
+  CompareCase c;
+  MapReader top(diag, root, "");
+  top.string("name", c.name, true);
+  top.string("title", c.title);
+  top.string("source", c.source);
+  std::string epoch;
+  if (top.string("epoch", epoch)) {
+    if (auto e = astro::time::Epoch::parse_iso8601(epoch)) {
       c.epoch = *e;
+    } else {
+      top.error("epoch", e.error().message);
     }
-    if (auto n = root["constants"]) c.earth = parse_constants(n);
-    parse_truth(required(root, "truth", ""), c);
-    c.chief = parse_spacecraft(required(root, "chief", ""), "chief", false);
-    const YAML::Node deps = required(root, "deputies", "");
-    if (!deps.IsSequence() || deps.size() == 0)
-      fail(deps, "deputies", "expected a non-empty list of deputies");
+  }
+  c.earth = read_constants(top);
+  read_truth(top, c);
+  if (top.has("chief")) {
+    auto m = top.child("chief");
+    c.chief = read_spacecraft(m, false);
+  } else {
+    top.missing("chief");
+  }
+  const YAML::Node deps = top.node("deputies");
+  if (!deps.IsDefined()) {
+    top.missing("deputies");
+  } else if (!deps.IsSequence() || deps.size() == 0) {
+    top.error("deputies", "expected a non-empty list of deputies");
+  } else {
     for (std::size_t i = 0; i < deps.size(); ++i) {
-      auto d = parse_spacecraft(deps[i], fmt::format("deputies[{}]", i), true);
+      MapReader m(diag, deps[i], fmt::format("deputies[{}]", i), deps.Mark());
+      auto d = read_spacecraft(m, true);
       if (d.name.empty()) d.name = fmt::format("deputy-{}", i + 1);
       c.deputies.push_back(std::move(d));
     }
-    parse_models(required(root, "models", ""), c);
-    const YAML::Node ds = root["duration_s"], dorb = root["duration_orbits"];
-    if (ds && dorb) fail(dorb, "duration_orbits", "give duration_s or duration_orbits, not both");
-    if (!ds && !dorb) fail(root, "duration_s", "missing field (or duration_orbits)");
-    if (ds) {
-      c.duration_s = get_double(ds, "duration_s");
-      if (!(c.duration_s > 0.0)) fail(ds, "duration_s", fmt::format("{} s: must be > 0", c.duration_s));
+  }
+  const YAML::Node models = top.node("models");
+  if (!models.IsDefined()) {
+    top.missing("models");
+  } else if (!models.IsSequence() || models.size() == 0) {
+    top.error("models", "expected a non-empty list of model names");
+  } else {
+    for (std::size_t i = 0; i < models.size(); ++i) {
+      const std::string field = fmt::format("models[{}]", i);
+      if (!models[i].IsScalar()) {
+        diag.error(models[i].Mark(), field, "wrong type: expected a model name");
+        continue;
+      }
+      if (auto k = astro::compare::model_from_name(models[i].Scalar())) {
+        c.models.push_back(*k);
+      } else {
+        diag.error(models[i].Mark(), field,
+                   fmt::format("unknown model '{}' (known: {})", models[i].Scalar(),
+                               fmt::join(astro::compare::model_names(), ", ")));
+      }
+    }
+  }
+  if (top.has("duration_s") && top.has("duration_orbits"))
+    top.error("duration_orbits", "give duration_s or duration_orbits, not both");
+  if (!top.has("duration_s") && !top.has("duration_orbits"))
+    diag.error(top.mark(), "duration_s", "missing required field (or duration_orbits)");
+  top.number("duration_s", c.duration_s, Range::positive());
+  double orbits = 0.0;
+  if (top.number("duration_orbits", orbits, Range::positive()) && diag.ok()) {
+    const double a = chief_semimajor_axis(c);
+    if (!(a > 0.0)) {
+      top.error("duration_orbits", "the chief's orbit is not elliptic");
     } else {
-      const double orbits = get_double(dorb, "duration_orbits");
-      if (!(orbits > 0.0)) fail(dorb, "duration_orbits", fmt::format("{}: must be > 0", orbits));
-      const double a = chief_semimajor_axis(c);
-      if (!(a > 0.0)) fail(dorb, "duration_orbits", "the chief's orbit is not elliptic");
       c.duration_s = orbits * 2.0 * std::numbers::pi * std::sqrt(a * a * a / c.earth.mu_m3ps2);
     }
-    const YAML::Node step = required(root, "output_step_s", "");
-    c.output_step_s = get_double(step, "output_step_s");
-    if (!(c.output_step_s > 0.0)) {
-      fail(step, "output_step_s", fmt::format("{} s: must be > 0", c.output_step_s));
-    }
-    return c;
   }
-
- private:
-  [[noreturn]] void fail(const YAML::Node& at, std::string_view field, std::string_view problem) const {
-    const YAML::Mark m = at.IsDefined() ? at.Mark() : YAML::Mark::null_mark();
-    if (m.is_null()) throw ParseFailure{fmt::format("{}: {}: {}", file_, field, problem)};
-    throw ParseFailure{fmt::format("{}:{}:{}: {}: {}", file_, m.line + 1, m.column + 1, field, problem)};
-  }
-
-  static std::string join(std::string_view path, std::string_view key) {
-    return path.empty() ? std::string(key) : fmt::format("{}.{}", path, key);
-  }
-
-  void expect_map(const YAML::Node& n, std::string_view path) const {
-    if (!n.IsMap()) fail(n, path, "expected a mapping of key: value");
-  }
-
-  void check_keys(const YAML::Node& n, std::string_view path,
-                  std::initializer_list<std::string_view> allowed) {
-    for (const auto& kv : n) {
-      const std::string key = kv.first.as<std::string>();
-      bool ok = false;
-      for (auto a : allowed) ok = ok || a == key;
-      if (!ok) {
-        fail(kv.first, join(path, key),
-             fmt::format("unknown key (allowed here: {})", fmt::join(allowed, ", ")));
-      }
-    }
-  }
-
-  YAML::Node required(const YAML::Node& map, std::string_view key, std::string_view path) const {
-    YAML::Node n = map[std::string(key)];
-    if (!n) fail(map, join(path, key), "missing field");
-    return n;
-  }
-
-  std::string get_string(const YAML::Node& n, std::string_view field) const {
-    if (!n.IsScalar()) fail(n, field, "expected a string");
-    return n.as<std::string>();
-  }
-
-  double get_double(const YAML::Node& n, std::string_view field) const {
-    if (!n.IsScalar()) fail(n, field, "expected a number");
-    try {
-      const double v = n.as<double>();
-      if (!std::isfinite(v)) fail(n, field, fmt::format("'{}' is not a finite number", n.Scalar()));
-      return v;
-    } catch (const YAML::BadConversion&) {
-      fail(n, field, fmt::format("expected a number, got '{}'", n.Scalar()));
-    }
-  }
-
-  int get_int(const YAML::Node& n, std::string_view field) const {
-    if (!n.IsScalar()) fail(n, field, "expected an integer");
-    try {
-      return n.as<int>();
-    } catch (const YAML::BadConversion&) {
-      fail(n, field, fmt::format("expected an integer, got '{}'", n.Scalar()));
-    }
-  }
-
-  astro::Vec3 get_vec3(const YAML::Node& n, std::string_view field) const {
-    if (!n.IsSequence() || n.size() != 3) fail(n, field, "expected a list of 3 numbers [x, y, z]");
-    astro::Vec3 v;
-    for (std::size_t k = 0; k < 3; ++k)
-      v(static_cast<int>(k)) = get_double(n[k], fmt::format("{}[{}]", field, k));
-    return v;
-  }
-
-  astro::EarthConstants parse_constants(const YAML::Node& n) {
-    auto by_name = [&](const YAML::Node& at, std::string_view field) {
-      const std::string name = get_string(at, field);
-      auto c = astro::earth_constants_by_name(name);
-      if (!c) {
-        std::vector<std::string_view> names;
-        for (const auto* k : astro::kAllEarthConstants) names.push_back(k->name);
-        fail(at, field, fmt::format("unknown constants set '{}' (known: {})", name, fmt::join(names, ", ")));
-      }
-      return *c;
-    };
-    if (n.IsScalar()) return by_name(n, "constants");
-    expect_map(n, "constants");
-    check_keys(n, "constants", {"base", "mu_m3ps2", "radius_m", "j2", "j3", "j4", "j5", "j6", "omega_radps"});
-    astro::EarthConstants c = by_name(required(n, "base", "constants"), "constants.base");
-    if (auto v = n["mu_m3ps2"]) c.mu_m3ps2 = get_double(v, "constants.mu_m3ps2");
-    if (auto v = n["radius_m"]) c.radius_m = get_double(v, "constants.radius_m");
-    if (auto v = n["omega_radps"]) c.omega_radps = get_double(v, "constants.omega_radps");
-    for (int k = 2; k <= 6; ++k) {
-      const std::string key = fmt::format("j{}", k);
-      if (auto v = n[key]) c.j[static_cast<std::size_t>(k)] = get_double(v, "constants." + key);
-    }
-    if (!(c.mu_m3ps2 > 0.0)) fail(n, "constants.mu_m3ps2", "must be > 0");
-    if (!(c.radius_m > 0.0)) fail(n, "constants.radius_m", "must be > 0");
-    c.name = "custom";
-    return c;
-  }
-
-  void parse_truth(const YAML::Node& n, CompareCase& c) {
-    expect_map(n, "truth");
-    check_keys(n, "truth", {"zonal_degree", "drag", "cd_area_over_mass_m2pkg", "preset"});
-    const YAML::Node z = required(n, "zonal_degree", "truth");
-    c.truth.zonal_degree = get_int(z, "truth.zonal_degree");
-    if (c.truth.zonal_degree < 0 || c.truth.zonal_degree == 1 || c.truth.zonal_degree > 6) {
-      fail(z, "truth.zonal_degree", fmt::format("{}: must be 0 (two-body) or 2..6", c.truth.zonal_degree));
-    }
-    if (auto d = n["drag"]) {
-      const std::string s = get_string(d, "truth.drag");
-      if (s == "none") {
-        c.truth.drag = astro::force::DragModel::none;
-      } else if (s == "exponential") {
-        c.truth.drag = astro::force::DragModel::exponential;
-      } else if (s == "harris-priester") {
-        c.truth.drag = astro::force::DragModel::harris_priester;
-      } else {
-        fail(d, "truth.drag", fmt::format("unknown drag model '{}' (none, exponential, harris-priester)", s));
-      }
-    }
-    if (auto v = n["cd_area_over_mass_m2pkg"]) {
-      c.truth.cd_area_over_mass_m2pkg = get_double(v, "truth.cd_area_over_mass_m2pkg");
-      if (c.truth.cd_area_over_mass_m2pkg < 0.0) fail(v, "truth.cd_area_over_mass_m2pkg", "must be ≥ 0");
-    }
-    if (auto p = n["preset"]) {
-      const std::string s = get_string(p, "truth.preset");
-      if (s != "default" && s != "precise") {
-        fail(p, "truth.preset", fmt::format("unknown preset '{}' (default, precise)", s));
-      }
-      c.truth.precise = s == "precise";
-    }
-  }
-
-  astro::elements::ClassicalElements parse_elements(const YAML::Node& n, const std::string& path) {
-    expect_map(n, path);
-    check_keys(n, path,
-               {"a_m", "e", "i_deg", "raan_deg", "argp_deg", "mean_anomaly_deg", "true_anomaly_deg"});
-    astro::elements::ClassicalElements el;
-    const YAML::Node a = required(n, "a_m", path), e = required(n, "e", path);
-    el.a_m = get_double(a, join(path, "a_m"));
-    if (!(el.a_m > 0.0)) fail(a, join(path, "a_m"), fmt::format("{} m: must be > 0", el.a_m));
-    el.e = get_double(e, join(path, "e"));
-    if (!(el.e >= 0.0 && el.e < 1.0)) {
-      fail(e, join(path, "e"), fmt::format("{}: must be in [0, 1) (elliptic orbits only)", el.e));
-    }
-    el.i_rad = get_double(required(n, "i_deg", path), join(path, "i_deg")) * kDeg;
-    if (auto v = n["raan_deg"]) el.raan_rad = get_double(v, join(path, "raan_deg")) * kDeg;
-    if (auto v = n["argp_deg"]) el.argp_rad = get_double(v, join(path, "argp_deg")) * kDeg;
-    const YAML::Node m = n["mean_anomaly_deg"], f = n["true_anomaly_deg"];
-    if (m && f)
-      fail(f, join(path, "true_anomaly_deg"), "give mean_anomaly_deg or true_anomaly_deg, not both");
-    if (m) el.mean_anomaly_rad = get_double(m, join(path, "mean_anomaly_deg")) * kDeg;
-    if (f)
-      el.mean_anomaly_rad =
-          astro::elements::mean_from_true(get_double(f, join(path, "true_anomaly_deg")) * kDeg, el.e);
-    return el;
-  }
-
-  void parse_pos_vel(const YAML::Node& n, const std::string& path, astro::Vec3& pos, astro::Vec3& vel) {
-    expect_map(n, path);
-    check_keys(n, path, {"pos_m", "vel_mps"});
-    pos = get_vec3(required(n, "pos_m", path), join(path, "pos_m"));
-    vel = get_vec3(required(n, "vel_mps", path), join(path, "vel_mps"));
-  }
-
-  SpacecraftCase parse_spacecraft(const YAML::Node& n, const std::string& path, bool deputy) {
-    expect_map(n, path);
-    if (deputy) {
-      check_keys(n, path,
-                 {"name", "mass_kg", "cd_area_over_mass_m2pkg", "osculating_elements", "mean_elements", "eci",
-                  "relative_lvlh"});
-    } else {
-      check_keys(
-          n, path,
-          {"name", "mass_kg", "cd_area_over_mass_m2pkg", "osculating_elements", "mean_elements", "eci"});
-    }
-    SpacecraftCase sc;
-    if (auto v = n["name"]) sc.name = get_string(v, join(path, "name"));
-    if (auto v = n["mass_kg"]) {
-      sc.mass_kg = get_double(v, join(path, "mass_kg"));
-      if (!(sc.mass_kg > 0.0)) fail(v, join(path, "mass_kg"), "must be > 0");
-    }
-    if (auto v = n["cd_area_over_mass_m2pkg"]) {
-      sc.cd_area_over_mass_m2pkg = get_double(v, join(path, "cd_area_over_mass_m2pkg"));
-      if (*sc.cd_area_over_mass_m2pkg < 0.0) fail(v, join(path, "cd_area_over_mass_m2pkg"), "must be ≥ 0");
-    }
-    int given = 0;
-    if (auto v = n["osculating_elements"]) {
-      sc.init = InitKind::osculating_elements;
-      sc.elements = parse_elements(v, join(path, "osculating_elements"));
-      ++given;
-    }
-    if (auto v = n["mean_elements"]) {
-      sc.init = InitKind::mean_elements;
-      sc.elements = parse_elements(v, join(path, "mean_elements"));
-      ++given;
-    }
-    if (auto v = n["eci"]) {
-      sc.init = InitKind::eci;
-      parse_pos_vel(v, join(path, "eci"), sc.eci.pos_eci_m, sc.eci.vel_eci_mps);
-      ++given;
-    }
-    if (auto v = n["relative_lvlh"]) {
-      sc.init = InitKind::relative_lvlh;
-      astro::Vec3 p, w;
-      parse_pos_vel(v, join(path, "relative_lvlh"), p, w);
-      sc.rel_lvlh << p, w;
-      ++given;
-    }
-    const char* choices = deputy ? "osculating_elements, mean_elements, eci or relative_lvlh"
-                                 : "osculating_elements, mean_elements or eci";
-    if (given == 0) fail(n, path, fmt::format("missing field: the initial state ({})", choices));
-    if (given > 1) fail(n, path, fmt::format("give exactly one initial state ({})", choices));
-    return sc;
-  }
-
-  void parse_models(const YAML::Node& n, CompareCase& c) {
-    if (!n.IsSequence() || n.size() == 0) fail(n, "models", "expected a non-empty list of model names");
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      const std::string field = fmt::format("models[{}]", i);
-      const std::string name = get_string(n[i], field);
-      auto k = astro::compare::model_from_name(name);
-      if (!k) {
-        fail(n[i], field,
-             fmt::format("unknown model '{}' (known: {})", name,
-                         fmt::join(astro::compare::model_names(), ", ")));
-      }
-      c.models.push_back(*k);
-    }
-  }
-
-  double chief_semimajor_axis(const CompareCase& c) const {
-    if (c.chief.init != InitKind::eci) return c.chief.elements.a_m;
-    const double r = c.chief.eci.pos_eci_m.norm(), v2 = c.chief.eci.vel_eci_mps.squaredNorm();
-    return 1.0 / (2.0 / r - v2 / c.earth.mu_m3ps2);  // vis-viva
-  }
-
-  std::string file_;
-};
+  top.number("output_step_s", c.output_step_s, Range::positive(), true);
+  top.finish();
+  return c;
+}
 
 }  // namespace
 
@@ -320,20 +231,16 @@ Result<CompareCase> parse_compare_case(const std::string& yaml_text, const std::
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
-    return make_error(ErrorCode::parse_error, fmt::format("{}:{}:{}: YAML syntax: {}", file_name,
-                                                          e.mark.line + 1, e.mark.column + 1, e.msg));
+    return make_error(ErrorCode::parse_error, fmt::format("{}:{}: (document): YAML syntax error: {}",
+                                                          file_name, e.mark.line + 1, e.msg));
   }
-  try {
-    CompareCase c = CaseParser(file_name).parse(root);
-    if (auto ok = astro::compare::check_case(c); !ok) {
-      return make_error(ErrorCode::parse_error, fmt::format("{}: {}", file_name, ok.error().message));
-    }
-    return c;
-  } catch (const ParseFailure& f) {
-    return make_error(ErrorCode::parse_error, f.message);
-  } catch (const YAML::Exception& e) {
-    return make_error(ErrorCode::parse_error, fmt::format("{}: {}", file_name, e.what()));
+  Diagnostics diag(file_name);
+  CompareCase c = read_case(diag, root);
+  if (!diag.ok()) return make_error(ErrorCode::parse_error, diag.text());
+  if (auto ok = astro::compare::check_case(c); !ok) {
+    return make_error(ErrorCode::parse_error, fmt::format("{}: {}", file_name, ok.error().message));
   }
+  return c;
 }
 
 Result<CompareCase> load_compare_case(const std::string& path) {

@@ -9,11 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include "astro/formation/lvlh_formations.hpp"
-#include "astro/frames/lvlh.hpp"
 #include "astro/packed_covariance.hpp"
 #include "astro/relative/cw.hpp"
-#include "astro/relative/nonlinear.hpp"
 #include "ground/archive/archive.hpp"
+#include "ground/console/truth_relative.hpp"
 
 namespace ffsim::cli {
 namespace {
@@ -110,6 +109,7 @@ std::vector<SpacecraftSummary> summarize_run(const scenario::Scenario& s, const 
   const double orbits = s.duration_s / period_s;
   const double window_from_s = options.window_from_fraction * s.duration_s;
   const auto truth = load_truth(archive);
+  const auto burns = ground::console::BurnTable::load(archive);
   std::vector<SpacecraftSummary> out;
   for (const auto& sc : s.spacecraft) {
     SpacecraftSummary row;
@@ -135,19 +135,8 @@ std::vector<SpacecraftSummary> summarize_run(const scenario::Scenario& s, const 
         archive.query(fmt::format("SELECT COUNT(*) FROM truth_state WHERE sc_id = {}", sc.sc_id)).rows[0][0]);
 
     const auto guidance = load_guidance(archive, sc.sc_id);
-    // NavState(k) is the estimate at t_k⁺, after the step's burn; truth_state(k) is at t_k, before it. The
-    // burn's Δv (own LVLH, which is the chief's to |ρ|/r) is added to the true relative velocity of that
-    // step.
-    std::map<std::int64_t, astro::Vec3> burn_dv;
-    for (const auto& m :
-         archive
-             .query(fmt::format("SELECT step, dv_lvlh_x_mps, dv_lvlh_y_mps, dv_lvlh_z_mps FROM "
-                                "maneuver WHERE sc_id = {}",
-                                sc.sc_id))
-             .rows) {
-      auto [it, fresh] = burn_dv.try_emplace(std::stoll(m[0]), astro::Vec3::Zero());
-      it->second += astro::Vec3(num(m[1]), num(m[2]), num(m[3]));
-    }
+    // NavState(k) is at t_k⁺, after the step's burn: the truth it is compared with has the burn's Δv
+    // (ground/console/truth_relative.hpp).
     const auto nav = archive.query(
         fmt::format(
             "SELECT step, t, chief_id, rel_valid, rel_pos_lvlh_x_m, rel_pos_lvlh_y_m, rel_pos_lvlh_z_m, "
@@ -169,9 +158,8 @@ std::vector<SpacecraftSummary> summarize_run(const scenario::Scenario& s, const 
       const auto c = truth.find({chief_id, step});
       const auto d = truth.find({sc.sc_id, step});
       if (c == truth.end() || d == truth.end()) continue;
-      const astro::Vec3 chief_acc = astro::relative::j2_gravity_eci(c->second.pos_eci_m, earth);
-      astro::Vec6 rel = astro::frames::eci_to_lvlh(c->second, d->second, &chief_acc);
-      if (const auto b = burn_dv.find(step); b != burn_dv.end()) rel.tail<3>() += b->second;
+      const astro::Vec6 rel = ground::console::truth_relative_lvlh(
+          c->second, d->second, earth, burns.at(sc.sc_id, static_cast<std::uint64_t>(step)));
       if (r[3] == "1") {
         astro::Vec6 est;
         for (int i = 0; i < 6; ++i) est[i] = num(r[4 + i]);

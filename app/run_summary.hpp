@@ -4,8 +4,8 @@
 // per deputy the navigation accuracy (relative estimate vs truth in the chief's LVLH) and the formation error
 // ‖ρ_truth − ρ_ref(t)‖ about the chief (ρ_ref from the slot: PCO/GCO by the CW closed form, along-track as a
 // fixed offset, phases advancing at the guidance's α̇ when the ground rotates the formation).
-// Truth relative states use the same LVLH as the filter: the chief's angular velocity including ω_x from
-// its J2 acceleration (astro/frames/lvlh.hpp), so velocity errors are not a frame-convention artefact.
+// Truth relative states: ground/console/truth_relative.hpp (the filter's LVLH, with the chief's J2 ω_x; the
+// step's burn added at a burn step), the same computation as the console's CSV export and plots.
 // NEES: (x̂ − x)ᵀ P⁻¹ (x̂ − x) over the 6 kinematic states; the two-sided 95 % band of χ²(6) is
 // [1.2373, 14.449].
 #include <cstdint>

@@ -27,37 +27,6 @@ Vec6 circular_xz_lvlh(double rho, double alpha, double n) {
   return x;
 }
 
-Vec6 along_track_lvlh(double dy) {
-  Vec6 x = Vec6::Zero();
-  x(1) = dy;
-  return x;
-}
-
-Vec6 co_orbital_lvlh(double dy, double a) {
-  const double vs = dy / a;
-  Vec6 x = Vec6::Zero();
-  x(0) = a * (std::cos(vs) - 1.0);  // (5.71)
-  x(1) = a * std::sin(vs);
-  return x;
-}
-
-Vec6 in_track_lvlh(double d, double n, double i, double we, double c) {
-  Vec6 x = Vec6::Zero();
-  x(1) = d;
-  x(2) = -(we / (n * c)) * d * std::sin(i);  // [Reid2009] (3.5)
-  return x;
-}
-
-Vec6 second_order_no_drift(const Vec6& x0, double n, double a) {
-  const double rx = std::hypot(x0(3), n * x0(0)) / n, ry = x0(1) - 2.0 * x0(3) / n;
-  const double rz = std::hypot(x0(5), n * x0(2)) / n, ax = std::atan2(n * x0(0), x0(3));
-  const double s =
-      2 * rx * rx + 2 * ry * ry + rz * rz + 6 * rx * ry * std::cos(ax) + 3 * rx * rx * std::cos(2 * ax);
-  Vec6 x = x0;
-  x(4) = -2.0 * n * x0(0) - n / (2.0 * a) * s;  // (5.62) with n/(2a) (errata)
-  return x;
-}
-
 namespace {
 Vec3 inertial_velocity_lvlh(const Vec6& x, const relative::ChiefPolar& c) {
   return Vec3(x(3) - c.thetadot_radps * x(1) + c.rdot_mps, x(4) + c.thetadot_radps * (x(0) + c.r_m),

@@ -1,16 +1,11 @@
 #pragma once
 // Formation initial conditions as LVLH Cartesian states, and the Keplerian energy-matching (no-drift) tools.
 // Sources: [Alfriend2010] Sec. 5.1 bounded CW motion (5.24)–(5.36): PCO (α_x = α_z, ρ_z = 2ρ_x), GCO (ρ_z =
-// √3ρ_x),
-//   circular xz projection (α_z = α_x + π/2, ρ_z = ρ_x); CW no-drift ẏ0 = −2n x0 (5.23); second-order
-//   correction (5.62) with n/(2a) (the book prints 3n/(2a); errata table seed-001-book-ch1-5.md §9);
-//   co-orbital leader–follower (5.70)–(5.71); energy matching (4.36)–(4.37), Ex 4.1; single-impulse energy
-//   matching (4.55)–(4.56). In-track formation with ground-track sharing: [Reid2009] (3.5)–(3.7), Δz0 =
-//   −(ωe/(nc)) d sin i.
+// √3ρ_x), circular xz projection (α_z = α_x + π/2, ρ_z = ρ_x); energy matching (4.36)–(4.37), Ex 4.1;
+// single-impulse energy matching (4.55)–(4.56).
 // Frame: LVLH of astro/frames/lvlh.hpp; state [x y z ẋ ẏ ż] in m and m/s; α is the phase at t = 0 measured so
-// that
-//   x = ρx sin(nt + α) (α = 0: the deputy crosses the chief's orbit plane going up at t = 0 for a PCO).
-// Valid: CW generators assume a circular chief and |ρ| ≪ a (use (5.62) or element design below for larger ρ).
+// that x = ρx sin(nt + α) (α = 0: the deputy crosses the chief's orbit plane going up at t = 0 for a PCO).
+// Valid: CW generators assume a circular chief and |ρ| ≪ a (astro/formation/element_formations.hpp for larger ρ).
 #include "astro/relative/nonlinear.hpp"
 #include "astro/types.hpp"
 #include "base/result.hpp"
@@ -20,13 +15,6 @@ namespace ffsim::astro::formation {
 Vec6 pco_lvlh(double rho_m, double alpha_rad, double n_radps);          // projected circular orbit, radius ρ
 Vec6 gco_lvlh(double radius_m, double alpha_rad, double n_radps);       // general circular orbit, 3-D circle
 Vec6 circular_xz_lvlh(double rho_m, double alpha_rad, double n_radps);  // circular xz projection, radius ρ
-Vec6 along_track_lvlh(double dy_m);  // CW leader–follower (0, D, 0, 0, 0, 0)
-// Exact co-orbital deputy leading by angle ς = dy/a on the chief's circle (5.71): no nonlinear drift.
-Vec6 co_orbital_lvlh(double dy_m, double a_m);
-// In-track formation sharing the ground track [Reid2009] (3.5): z0 = −(ωe/(n c)) d sin i (c = 1 for CW).
-Vec6 in_track_lvlh(double d_m, double n_radps, double i_rad, double omega_earth_radps, double c = 1.0);
-// Vaddi's second-order no-drift correction (5.62): returns x with ẏ0 = −2n x0 − (n/(2a)) S.
-Vec6 second_order_no_drift(const Vec6& x_lvlh, double n_radps, double a_m);
 
 // Relative energy difference ℰ1 − ℰ0 (4.36) for a deputy at x_lvlh about a Keplerian chief (m²/s²).
 double energy_mismatch(const Vec6& x_lvlh, const relative::ChiefPolar& chief, double mu_m3ps2, double a0_m);

@@ -8,10 +8,12 @@
 #include <cstdlib>
 #include <limits>
 #include <sstream>
+#include <string_view>
 
-#include "astro/frames/lvlh.hpp"
 #include "ground/archive/archive.hpp"
+#include "ground/console/truth_relative.hpp"
 #include "services/scenario/scenario.hpp"
+#include "services/scenario/yaml_reader.hpp"
 
 namespace ffsim::ground::console {
 namespace {
@@ -172,11 +174,13 @@ const TruthSample* find_truth(const TruthTable& truth, std::uint32_t sc_id, std:
 }
 
 std::optional<astro::Vec6> truth_relative(const TruthTable& truth, std::uint32_t chief_id,
-                                          std::uint32_t deputy_id, std::uint64_t step) {
+                                          std::uint32_t deputy_id, std::uint64_t step,
+                                          const astro::EarthConstants& earth,
+                                          const astro::Vec3& burn_dv_lvlh_mps) {
   const TruthSample* chief = find_truth(truth, chief_id, step);
   const TruthSample* deputy = find_truth(truth, deputy_id, step);
   if (chief == nullptr || deputy == nullptr) return std::nullopt;
-  return astro::frames::eci_to_lvlh(chief->eci, deputy->eci);
+  return truth_relative_lvlh(chief->eci, deputy->eci, earth, burn_dv_lvlh_mps);
 }
 
 std::string RunContext::name_of(std::uint32_t sc_id) const {
@@ -200,32 +204,49 @@ RunContext load_run_context(const Archive& archive) {
     ctx.epoch = s->epoch;
     ctx.epoch_utc = s->epoch_utc;
     ctx.scenario_name = s->name;
+    ctx.earth = s->earth();
     for (const auto& sc : s->spacecraft) ctx.names[sc.sc_id] = sc.name;
     return ctx;
   } else {
     ctx.epoch_problem = s.error().message;
   }
 
-  // The scenario no longer validates (an older archive?): take epoch_utc and the names as written.
+  // The scenario no longer validates (an older archive?): take epoch_utc, the constants and the names as
+  // written, through the one YAML reader; the keys not asked for are not errors here (no finish()).
+  YAML::Node root;
   try {
-    const YAML::Node root = YAML::Load(scenario->second);
-    if (root["name"] && root["name"].IsScalar()) ctx.scenario_name = root["name"].as<std::string>();
-    if (root["epoch_utc"] && root["epoch_utc"].IsScalar())
-      ctx.epoch_utc = root["epoch_utc"].as<std::string>();
-    for (const auto& line : overrides) {
-      constexpr std::string_view key = "epoch_utc=";
-      if (line.rfind(key, 0) == 0) ctx.epoch_utc = YAML::Load(line.substr(key.size())).as<std::string>();
-    }
-    if (const YAML::Node list = root["spacecraft"]; list && list.IsSequence()) {
-      for (const auto& sc : list) {
-        if (!sc.IsMap() || !sc["sc_id"]) continue;
-        const auto id = sc["sc_id"].as<std::uint32_t>();
-        ctx.names[id] = sc["name"] ? sc["name"].as<std::string>() : fmt::format("sc{}", id);
-      }
-    }
+    root = YAML::Load(scenario->second);
   } catch (const YAML::Exception& e) {
     ctx.epoch_problem = fmt::format("{}: not YAML: {}", source, e.what());
     return ctx;
+  }
+  scenario::yaml::Diagnostics diag(source);
+  scenario::yaml::MapReader top(diag, root, "");
+  top.string("name", ctx.scenario_name);
+  top.string("epoch_utc", ctx.epoch_utc);
+  std::string constants;
+  if (top.string("constants", constants)) {
+    if (const auto c = astro::earth_constants_by_name(constants)) ctx.earth = *c;
+  }
+  for (const auto& line : overrides) {
+    constexpr std::string_view key = "epoch_utc=";
+    if (line.rfind(key, 0) != 0) continue;
+    try {
+      ctx.epoch_utc = YAML::Load(line.substr(key.size())).as<std::string>();
+    } catch (const YAML::Exception& e) {
+      ctx.epoch_problem = fmt::format("{}: --set {}: not YAML: {}", source, line, e.what());
+      return ctx;
+    }
+  }
+  if (const YAML::Node list = top.node("spacecraft"); list.IsSequence()) {
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      scenario::yaml::MapReader sc(diag, list[k], scenario::yaml::index_field("spacecraft", k));
+      std::uint32_t id = 0;
+      if (!sc.uint32("sc_id", id, 0, UINT32_MAX, true)) continue;
+      std::string name = fmt::format("sc{}", id);
+      sc.string("name", name);
+      ctx.names[id] = name;
+    }
   }
   if (ctx.epoch_utc.empty()) {
     ctx.epoch_problem = fmt::format("{}: no epoch_utc", source);

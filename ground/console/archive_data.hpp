@@ -6,8 +6,7 @@
 //
 // Frames/units: as archived (README "The run archive"): ECI = EME2000, m, m/s; LVLH of
 // astro/frames/lvlh.hpp (x radial, y along-track, z orbit normal); t in s past the scenario epoch.
-// Relative truth is eci_to_lvlh(chief truth, deputy truth) without the chief's acceleration (ω_x = 0, exact
-// for two-body; an O(J2) error in ẏ, ż otherwise, the same convention as app/run_summary).
+// Relative truth is truth_relative.hpp's (the chief's LVLH with its J2 ω_x, as `ffsim analyze` has it).
 #include <array>
 #include <cstdint>
 #include <map>
@@ -15,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "astro/constants.hpp"
 #include "astro/time/epoch.hpp"
 #include "astro/types.hpp"
 
@@ -82,9 +82,12 @@ class ChiefTimeline {
   std::map<std::uint64_t, std::uint32_t> hk_chief_;  // step → lowest sc_id reporting ROLE_CHIEF
 };
 
-// Relative truth [ρ; ρ̇] of `deputy` in the LVLH of `chief` at `step`, if both truth rows exist.
+// Relative truth [ρ; ρ̇] of `deputy` in the LVLH of `chief` at `step` (truth_relative_lvlh, burn_dv_lvlh_mps
+// added to ρ̇: pass the deputy's burn of the step to compare with its NavState), if both truth rows exist.
 std::optional<astro::Vec6> truth_relative(const TruthTable& truth, std::uint32_t chief_id,
-                                          std::uint32_t deputy_id, std::uint64_t step);
+                                          std::uint32_t deputy_id, std::uint64_t step,
+                                          const astro::EarthConstants& earth,
+                                          const astro::Vec3& burn_dv_lvlh_mps = astro::Vec3::Zero());
 
 // The truth of one spacecraft at one step, if archived.
 const TruthSample* find_truth(const TruthTable& truth, std::uint32_t sc_id, std::uint64_t step);
@@ -97,7 +100,8 @@ struct RunContext {
   std::string epoch_utc;      // as written in the scenario
   std::string epoch_problem;  // why epoch is empty
   std::string scenario_name;
-  std::map<std::uint32_t, std::string> names;  // sc_id → scenario name
+  std::map<std::uint32_t, std::string> names;   // sc_id → scenario name
+  astro::EarthConstants earth = astro::kEgm96;  // the scenario's `constants` (EGM96 when unreadable)
 
   std::string name_of(std::uint32_t sc_id) const;  // the scenario name, or "sc<id>"
 };

@@ -15,6 +15,7 @@
 #include "ground/console/csv.hpp"
 #include "ground/console/detail/output.hpp"
 #include "ground/console/oem.hpp"
+#include "ground/console/truth_relative.hpp"
 
 namespace ffsim::ground::console {
 
@@ -315,7 +316,7 @@ CsvFile ConsoleArchive::write_truth_csv(const CsvOptions& o, const std::string& 
       put3(r, s.eci.vel_eci_mps);
       r.push_back(cell(s.mass_kg));
       const auto chief = chiefs.chief_at(step);
-      const auto rel = chief ? truth_relative(truth, *chief, sc_id, step) : std::nullopt;
+      const auto rel = chief ? truth_relative(truth, *chief, sc_id, step, context_.earth) : std::nullopt;
       r.push_back(chief ? std::to_string(*chief) : std::string());
       if (rel) {
         put3(r, rel->head<3>());
@@ -333,6 +334,7 @@ CsvFile ConsoleArchive::write_truth_csv(const CsvOptions& o, const std::string& 
 
 CsvFile ConsoleArchive::write_nav_csv(const CsvOptions& o, const std::string& file) const {
   const TruthTable truth = load_truth(*archive_);
+  const BurnTable burns = BurnTable::load(*archive_);
   const auto nav = load_nav(*archive_);
   std::vector<std::string> header = {"sc_id", "step", "t", "epoch_utc", "rel_valid", "chief_id"};
   names3(header, "est_rel_pos_lvlh", "m");
@@ -378,7 +380,9 @@ CsvFile ConsoleArchive::write_nav_csv(const CsvOptions& o, const std::string& fi
     if (n.rel_valid) {
       put3(r, n.rel_lvlh.head<3>());
       put3(r, n.rel_lvlh.tail<3>());
-      if (const auto t = truth_relative(truth, n.chief_id, n.sc_id, n.step)) {
+      // NavState(k) is at t_k⁺: the truth it is compared with has the step's burn (truth_relative.hpp).
+      if (const auto t =
+              truth_relative(truth, n.chief_id, n.sc_id, n.step, context_.earth, burns.at(n.sc_id, n.step))) {
         const astro::Vec6 err = n.rel_lvlh - *t;
         put3(r, t->head<3>());
         put3(r, t->tail<3>());

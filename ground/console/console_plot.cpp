@@ -10,6 +10,7 @@
 #include "ground/console/console_archive.hpp"
 #include "ground/console/detail/output.hpp"
 #include "ground/console/gnuplot.hpp"
+#include "ground/console/truth_relative.hpp"
 
 namespace ffsim::ground::console {
 
@@ -118,7 +119,7 @@ PlotExport ConsoleArchive::plot(const PlotOptions& o) const {
           for (const auto& [step, s] : it->second) {
             const auto chief = chiefs.chief_at(step);
             if (!chief || *chief == sc_id) continue;
-            const auto rel = truth_relative(tt, *chief, sc_id, step);
+            const auto rel = truth_relative(tt, *chief, sc_id, step, context_.earth);
             if (!rel || !rel->allFinite()) continue;
             if (points && (chief != last_chief || !last_step || step != *last_step + 1)) text += '\n';
             text += fmt::format("{} {} {} {}\n", format_double(s.t_s), format_double((*rel)[0]),
@@ -167,9 +168,12 @@ PlotExport ConsoleArchive::plot(const PlotOptions& o) const {
           astro::Vec6 err;
         };
         std::vector<Point> pts;
+        const BurnTable burns = BurnTable::load(*archive_);
         for (const auto& n : load_nav(*archive_)) {
           if (!n.rel_valid || n.chief_id == n.sc_id || !detail::contains(ids, n.sc_id)) continue;
-          const auto t = truth_relative(tt, n.chief_id, n.sc_id, n.step);
+          // NavState(k) is at t_k⁺: the truth it is compared with has the step's burn (truth_relative.hpp).
+          const auto t =
+              truth_relative(tt, n.chief_id, n.sc_id, n.step, context_.earth, burns.at(n.sc_id, n.step));
           if (!t) continue;
           const astro::Vec6 err = n.rel_lvlh - *t;
           if (!err.allFinite() || !std::isfinite(n.t_s)) continue;

@@ -939,15 +939,8 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   archive.set_run_info("wall_end", utc_now());
   archive.commit();
   if (foreign > 0) spdlog::warn("foreign samples rejected count={}", foreign.load());
-  // Fast DDS 2.9 can deadlock tearing a participant down after a peer vanished (DESIGN §4, seen in the
-  // spacecraft and once in the ground): the archive is committed, so give the teardown 10 s, then exit with
-  // the code main would return.
-  std::thread([code = summary.final_step_seen ? 0 : 1] {
-    std::this_thread::sleep_for(std::chrono::seconds(10));
-    spdlog::error("DDS teardown still running after 10 s: exiting {}", code);
-    spdlog::shutdown();
-    std::_Exit(code);
-  }).detach();
+  // The archive is committed: only the DDS teardown is left, which main bounds (base/teardown_deadline.hpp).
+  if (o.on_loop_end) o.on_loop_end(summary.final_step_seen ? 0 : 1);
   return summary;
 }
 

@@ -11,6 +11,7 @@
 //                   and ffsim/console/request
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "services/scenario/scenario.hpp"
@@ -28,6 +29,9 @@ struct GroundNodeOptions {
   // RTPS participant id: 1; a resumed ground takes another (`ffsim run`: 2 + spacecraft count), since the
   // shared-memory port of a SIGKILLed participant can stay wedged, and a new participant on it got no data.
   int participant_id = 1;
+  // Called with the exit code once the archive is committed, before the DDS teardown (main puts a deadline
+  // on the teardown with it: Fast DDS 2.9 can deadlock there).
+  std::function<void(int)> on_loop_end;
 };
 
 struct GroundRunSummary {

@@ -1,4 +1,5 @@
 // ffsim-ground: the ground segment of one run (DESIGN §1, §6). Started by `ffsim run`.
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -9,6 +10,7 @@
 #include "base/exit_codes.hpp"
 #include "base/logging.hpp"
 #include "base/stop_signals.hpp"
+#include "base/teardown_deadline.hpp"
 #include "ground/node/ground_node.hpp"
 
 int main(int argc, char** argv) {
@@ -44,12 +46,22 @@ int main(int argc, char** argv) {
   std::stringstream text;
   text << in.rdbuf();
   o.scenario_text = text.str();
-  try {
-    const auto summary = ffsim::ground::run_ground(*scenario, o, stop);
-    spdlog::info("ground done last_step={} final={}", summary.last_step, summary.final_step_seen);
-    return summary.final_step_seen ? 0 : 1;
-  } catch (const ffsim::RuntimeError& e) {
-    spdlog::error("{}", e.what());
-    return 1;
+  const auto outcome = ffsim::run_with_teardown_deadline(
+      [&](ffsim::TeardownDeadline& deadline) {
+        o.on_loop_end = [&](int code) { deadline.arm(code); };
+        try {
+          const auto summary = ffsim::ground::run_ground(*scenario, o, stop);
+          spdlog::info("ground done last_step={} final={}", summary.last_step, summary.final_step_seen);
+          return summary.final_step_seen ? 0 : 1;
+        } catch (const ffsim::RuntimeError& e) {
+          spdlog::error("{}", e.what());
+          return 1;
+        }
+      },
+      ffsim::kTeardownLimit);
+  if (outcome.overran) {
+    spdlog::shutdown();
+    std::_Exit(outcome.exit_code);  // a DDS thread is stuck: no destructors
   }
+  return outcome.exit_code;
 }

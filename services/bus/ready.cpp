@@ -8,8 +8,7 @@
 
 namespace ffsim::bus {
 
-void announce_ready(Writer<ffsim::Ready>& writer, const ffsim::Ready& ready,
-                    std::span<const MatchRequirement> requirements, std::chrono::milliseconds timeout) {
+void wait_matched(std::span<const MatchRequirement> requirements, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   std::vector<std::string> unmatched;
   for (;;) {
@@ -17,14 +16,20 @@ void announce_ready(Writer<ffsim::Ready>& writer, const ffsim::Ready& ready,
     for (const auto& r : requirements) {
       if (r.matched() < r.at_least) unmatched.push_back(r.endpoint);
     }
-    if (writer.matched() < 1) unmatched.push_back(std::string(writer.row().name));
-    if (unmatched.empty()) break;
+    if (unmatched.empty()) return;
     if (std::chrono::steady_clock::now() >= deadline) {
       throw Timeout(
           fmt::format("endpoints not matched after {} ms: {}", timeout.count(), fmt::join(unmatched, ", ")));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+}
+
+void announce_ready(Writer<ffsim::Ready>& writer, const ffsim::Ready& ready,
+                    std::span<const MatchRequirement> requirements, std::chrono::milliseconds timeout) {
+  std::vector<MatchRequirement> all(requirements.begin(), requirements.end());
+  all.push_back({std::string(writer.row().name), [&writer] { return writer.matched(); }, 1});
+  wait_matched(all, timeout);
   writer.write(ready);
   spdlog::debug("ready kind={} id={}", ready.kind(), ready.id());
 }

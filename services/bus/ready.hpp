@@ -23,6 +23,9 @@ struct MatchRequirement {
   int at_least = 1;
 };
 
+// Waits until every requirement holds (bounded); throws Timeout naming the endpoints still unmatched.
+void wait_matched(std::span<const MatchRequirement> requirements, std::chrono::milliseconds timeout);
+
 // Waits until every requirement holds, then writes `ready`. Throws Timeout naming the endpoints still
 // unmatched.
 void announce_ready(Writer<ffsim::Ready>& writer, const ffsim::Ready& ready,

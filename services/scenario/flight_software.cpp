@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "services/scenario/detail/sections.hpp"
-#include "services/scenario/detail/yaml_reader.hpp"
 #include "services/scenario/scenario.hpp"
+#include "services/scenario/yaml_reader.hpp"
 
 namespace ffsim::scenario {
 
@@ -151,7 +151,7 @@ Result<FlightSoftwareConfig> from_yaml(const std::string& yaml_text, const std::
   top.number("dt_s", c.dt_s, Range::positive(), true);
   top.uinteger("steps", c.steps, 0, UINT64_MAX, true);
   top.uinteger("seed", c.seed, 0, UINT64_MAX);
-  top.string("constants", c.constants);
+  top.one_of("constants", c.constants, detail::earth_constants_names());  // a typo must not fly EGM96
   top.uint32("initial_chief_id", c.initial_chief_id, 1, 0x7fffffffu, true);
   {
     const YAML::Node ids = top.node("member_ids");

@@ -14,7 +14,7 @@
 #include "astro/formation/element_mapping.hpp"
 #include "astro/formation/lvlh_formations.hpp"
 #include "services/scenario/detail/sections.hpp"
-#include "services/scenario/detail/yaml_reader.hpp"
+#include "services/scenario/yaml_reader.hpp"
 
 namespace ffsim::scenario {
 
@@ -216,13 +216,7 @@ class Loader {
       duration_ok_ = true;
     }
     top.uinteger("seed", s_.seed, 0, UINT64_MAX);
-    if (top.string("constants", s_.constants) && !astro::earth_constants_by_name(s_.constants)) {
-      std::string list;
-      for (const auto* c : astro::kAllEarthConstants)
-        list += (list.empty() ? "" : "|") + std::string(c->name);
-      top.error("constants", "bad value '" + s_.constants + "' (expected " + list + ")");
-      s_.constants = "egm96";
-    }
+    top.one_of("constants", s_.constants, detail::earth_constants_names());
     read_truth(top);
     read_chief(top);
     read_formation(top);

@@ -1,6 +1,14 @@
 #include "services/scenario/detail/sections.hpp"
 
+#include "astro/constants.hpp"
+
 namespace ffsim::scenario::detail {
+
+std::vector<std::string> earth_constants_names() {
+  std::vector<std::string> out;
+  for (const auto* c : astro::kAllEarthConstants) out.emplace_back(c->name);
+  return out;
+}
 
 const std::vector<std::pair<std::string, Geometry>>& geometry_names() {
   static const std::vector<std::pair<std::string, Geometry>> names{{"pco", Geometry::pco},

@@ -5,7 +5,6 @@
 // independent participants, exactly as with K processes.
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <mutex>
 #include <thread>
@@ -18,6 +17,7 @@
 #include "base/exit_codes.hpp"
 #include "base/logging.hpp"
 #include "base/stop_signals.hpp"
+#include "base/teardown_deadline.hpp"
 #include "spacecraft/node/spacecraft_node.hpp"
 
 namespace {
@@ -80,40 +80,42 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::atomic<bool>& stop = ffsim::install_stop_signals();
-  std::vector<int> codes(cfgs.size(), 1);
-  // Once every spacecraft's step loop is done, the DDS teardown gets 10 s: Fast DDS 2.9 was seen to deadlock
-  // in it after a peer vanished (StatefulWriter::matched_reader_remove against the event thread); the process
-  // then leaves with the code it would have had instead of hanging.
-  std::mutex ended_mutex;
-  std::size_t ended = 0;
-  int ended_code = 0;
-  o.on_loop_end = [&](int code) {
-    std::lock_guard lock(ended_mutex);
-    if (rank(code) > rank(ended_code)) ended_code = code;
-    if (++ended < cfgs.size()) return;
-    std::thread([exit_code = ended_code] {
-      std::this_thread::sleep_for(std::chrono::seconds(10));
-      spdlog::error("DDS teardown still running after 10 s: exiting {}", exit_code);
-      spdlog::shutdown();
-      std::_Exit(exit_code);
-    }).detach();
-  };
-  auto run_one = [&](std::size_t i) {
-    auto opts = o;
-    opts.participant_id = participant_ids[i];
-    try {
-      codes[i] = ffsim::fsw::run_spacecraft(cfgs[i], opts, stop);
-    } catch (const ffsim::RuntimeError& e) {
-      spdlog::error("sc {}: {}", cfgs[i].sc_id, e.what());
-      codes[i] = 1;
-    }
-  };
-  if (cfgs.size() == 1) {
-    run_one(0);
-  } else {
-    std::vector<std::thread> threads;
-    for (std::size_t i = 0; i < cfgs.size(); ++i) threads.emplace_back(run_one, i);
-    for (auto& t : threads) t.join();
+  // Once every spacecraft's step loop is done, the DDS teardown gets kTeardownLimit
+  // (base/teardown_deadline.hpp): the process then leaves with the code it would have had instead of hanging.
+  const auto outcome = ffsim::run_with_teardown_deadline(
+      [&](ffsim::TeardownDeadline& deadline) {
+        std::vector<int> codes(cfgs.size(), 1);
+        std::mutex ended_mutex;
+        std::size_t ended = 0;
+        int ended_code = 0;
+        o.on_loop_end = [&](int code) {
+          std::lock_guard lock(ended_mutex);
+          if (rank(code) > rank(ended_code)) ended_code = code;
+          if (++ended == cfgs.size()) deadline.arm(ended_code);
+        };
+        auto run_one = [&](std::size_t i) {
+          auto opts = o;
+          opts.participant_id = participant_ids[i];
+          try {
+            codes[i] = ffsim::fsw::run_spacecraft(cfgs[i], opts, stop);
+          } catch (const ffsim::RuntimeError& e) {
+            spdlog::error("sc {}: {}", cfgs[i].sc_id, e.what());
+            codes[i] = 1;
+          }
+        };
+        if (cfgs.size() == 1) {
+          run_one(0);
+        } else {
+          std::vector<std::thread> threads;
+          for (std::size_t i = 0; i < cfgs.size(); ++i) threads.emplace_back(run_one, i);
+          for (auto& t : threads) t.join();
+        }
+        return *std::max_element(codes.begin(), codes.end(), [](int a, int b) { return rank(a) < rank(b); });
+      },
+      ffsim::kTeardownLimit);
+  if (outcome.overran) {
+    spdlog::shutdown();
+    std::_Exit(outcome.exit_code);  // a DDS thread is stuck: no destructors
   }
-  return *std::max_element(codes.begin(), codes.end(), [](int a, int b) { return rank(a) < rank(b); });
+  return outcome.exit_code;
 }

@@ -1,4 +1,5 @@
 # Unit tests, mirroring the source folders (DESIGN §2, §7).
+add_subdirectory(base)
 add_subdirectory(astro)
 add_subdirectory(services)
 add_subdirectory(spacecraft)

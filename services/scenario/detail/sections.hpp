@@ -7,10 +7,20 @@
 #include <utility>
 #include <vector>
 
-#include "services/scenario/detail/yaml_reader.hpp"
 #include "services/scenario/scenario.hpp"
+#include "services/scenario/yaml_reader.hpp"
 
 namespace ffsim::scenario::detail {
+
+using yaml::Diagnostics;
+using yaml::format_double;
+using yaml::index_field;
+using yaml::join_field;
+using yaml::MapReader;
+using yaml::Range;
+
+// The names of astro's Earth constant sets (astro::kAllEarthConstants), for `constants`.
+std::vector<std::string> earth_constants_names();
 
 const std::vector<std::pair<std::string, Geometry>>& geometry_names();
 const std::vector<std::pair<std::string, FilterKind>>& filter_names();

@@ -142,16 +142,4 @@ Result<void> WorldCore::advance(const std::map<std::uint32_t, ThrustCommand>& co
   return {};
 }
 
-prop::IntegratorStats WorldCore::integrator_stats() const {
-  prop::IntegratorStats sum;
-  for (const auto& [id, b] : bodies_) {
-    const auto s = b.propagator->stats();
-    sum.steps += s.steps;
-    sum.rhs_evals += s.rhs_evals;
-    sum.err_test_fails += s.err_test_fails;
-    sum.reinits += s.reinits;
-  }
-  return sum;
-}
-
 }  // namespace ffsim::world

@@ -63,9 +63,6 @@ class WorldCore {
   Result<void> advance(const std::map<std::uint32_t, ThrustCommand>& commands,
                        const std::vector<std::uint32_t>& live);
 
-  // Sum of the integrator statistics (benchmarks).
-  astro::propagation::IntegratorStats integrator_stats() const;
-
  private:
   struct Body {
     const scenario::SpacecraftConfig* config = nullptr;

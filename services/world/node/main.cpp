@@ -1,5 +1,7 @@
 // ffsim-world: the plant and the clock of one run (DESIGN §1, §4). Started by `ffsim run`.
 
+#include <cstdlib>
+
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
@@ -7,6 +9,7 @@
 #include "base/exit_codes.hpp"
 #include "base/logging.hpp"
 #include "base/stop_signals.hpp"
+#include "base/teardown_deadline.hpp"
 #include "services/world/node/world_node.hpp"
 
 int main(int argc, char** argv) {
@@ -38,13 +41,24 @@ int main(int argc, char** argv) {
     spdlog::error("{}", scenario.error().message);
     return 2;
   }
-  try {
-    const auto summary = ffsim::world::run_world(*scenario, o, stop);
-    spdlog::info("world done steps={} deterministic={} dropped={}", summary.steps_done, summary.deterministic,
-                 summary.dropped.size());
-    return stop ? 1 : 0;
-  } catch (const ffsim::RuntimeError& e) {
-    spdlog::error("{}", e.what());
-    return 1;
+  // The code main returns, also the one armed for the DDS teardown (base/teardown_deadline.hpp).
+  const auto outcome = ffsim::run_with_teardown_deadline(
+      [&](ffsim::TeardownDeadline& deadline) {
+        o.on_loop_end = [&](int code) { deadline.arm(code); };
+        try {
+          const auto summary = ffsim::world::run_world(*scenario, o, stop);
+          spdlog::info("world done steps={} deterministic={} dropped={}", summary.steps_done,
+                       summary.deterministic, summary.dropped.size());
+          return stop ? 1 : 0;
+        } catch (const ffsim::RuntimeError& e) {
+          spdlog::error("{}", e.what());
+          return 1;
+        }
+      },
+      ffsim::kTeardownLimit);
+  if (outcome.overran) {
+    spdlog::shutdown();
+    std::_Exit(outcome.exit_code);  // a DDS thread is stuck: no destructors
   }
+  return outcome.exit_code;
 }

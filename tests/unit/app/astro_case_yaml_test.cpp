@@ -85,7 +85,8 @@ TEST(AstroCaseYaml, UnknownModelNamesFileLineAndField) {
 }
 
 TEST(AstroCaseYaml, NegativeDuration) {
-  expect_error(replace(kGood, "duration_s: 6000", "duration_s: -10"), {"case.yaml:19:", "duration_s", "> 0"});
+  expect_error(replace(kGood, "duration_s: 6000", "duration_s: -10"),
+               {"case.yaml:19:", "duration_s", "not in (0, inf"});
 }
 
 TEST(AstroCaseYaml, EccentricityAtLeastOne) {
@@ -94,10 +95,10 @@ TEST(AstroCaseYaml, EccentricityAtLeastOne) {
 
 TEST(AstroCaseYaml, MissingField) {
   expect_error(replace(kGood, "    a_m: 7100.0e3\n", ""),
-               {"case.yaml:", "chief.mean_elements.a_m", "missing field"});
-  expect_error(replace(kGood, "output_step_s: 60\n", ""), {"output_step_s", "missing field"});
+               {"case.yaml:", "chief.mean_elements.a_m", "missing required field"});
+  expect_error(replace(kGood, "output_step_s: 60\n", ""), {"output_step_s", "missing required field"});
   expect_error(replace(kGood, "    relative_lvlh: {pos_m: [0, 1000, 0], vel_mps: [0.5, 0, 1.0]}\n", ""),
-               {"deputies[0]", "missing field: the initial state"});
+               {"deputies[0]", "missing required field: the initial state"});
 }
 
 TEST(AstroCaseYaml, UnknownKey) {
@@ -116,12 +117,13 @@ TEST(AstroCaseYaml, WrongType) {
 TEST(AstroCaseYaml, OtherChecks) {
   expect_error(replace(kGood, "zonal_degree: 2", "zonal_degree: 7"),
                {"truth.zonal_degree", "0 (two-body) or 2..6"});
-  expect_error(replace(kGood, "drag: none", "drag: jacchia"), {"truth.drag", "unknown drag model"});
+  expect_error(replace(kGood, "drag: none", "drag: jacchia"),
+               {"truth.drag", "bad value 'jacchia' (expected none|exponential|harris-priester)"});
   expect_error(replace(kGood, "constants: egm96", "constants: wgs84"),
-               {"constants", "unknown constants set"});
+               {"case.yaml:3: constants: bad value 'wgs84' (expected egm96|"});
   expect_error(replace(kGood, "duration_s: 6000", "duration_s: 6000\nduration_orbits: 1"), {"not both"});
   expect_error("name: [unclosed", {"case.yaml:", "YAML syntax"});
-  expect_error("- just\n- a list\n", {"(top level)", "mapping"});
+  expect_error("- just\n- a list\n", {"case.yaml:1: (document): expected a map"});
 }
 
 TEST(AstroCaseYaml, ShippedCasesParse) {

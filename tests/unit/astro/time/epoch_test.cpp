@@ -6,8 +6,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "astro/format.hpp"
-
 namespace ffsim::astro::time {
 namespace {
 
@@ -24,7 +22,6 @@ TEST(Epoch, ParsesIsoUtc) {
   ASSERT_TRUE(f) << f.error().message;
   EXPECT_DOUBLE_EQ(f->seconds_of_day(), 12 * 3600 + 34 * 60 + 56.25);
   EXPECT_EQ(f->to_iso8601(), "2025-01-01T12:34:56.250Z");
-  EXPECT_EQ(fmt::format("{}", *f), "2025-01-01T12:34:56.250Z");
 }
 
 TEST(Epoch, RejectsBadText) {

@@ -186,9 +186,11 @@ TEST_F(ConsoleArchiveTest, CsvTruthHoldsTheArchivedTruthExactlyAndTheChiefRelati
               fmt::format("2025-01-01T00:{:02}:{:02}.000000Z", (10 * k) / 60, (10 * k) % 60));
     const std::uint32_t chief = k < test::kChiefChangeStep ? 1 : 2;  // chief_assignment epoch 2 at step 15
     EXPECT_EQ(r[column(h, "chief_id")], std::to_string(chief));
-    const astro::Vec6 rel = astro::frames::eci_to_lvlh(run_.at(chief, k), s);
+    // The truth at t_k (no burn) in the chief's LVLH with its J2 ω_x (truth_relative.hpp), exactly.
+    const astro::Vec6 rel = truth_relative_lvlh(run_.at(chief, k), s, astro::kEgm96);
     EXPECT_EQ(num(r[column(h, "rel_pos_lvlh_y_m")]), rel[1]);
     EXPECT_EQ(num(r[column(h, "rel_vel_lvlh_x_mps")]), rel[3]);
+    EXPECT_EQ(num(r[column(h, "rel_vel_lvlh_y_mps")]), rel[4]);
     if (sc == 2 && k == 5) {
       EXPECT_GT(rel.head<3>().norm(), 100.0);  // a few hundred metres apart: a physically sensible formation
       EXPECT_LT(rel.head<3>().norm(), 2000.0);
@@ -210,7 +212,10 @@ TEST_F(ConsoleArchiveTest, CsvNavGivesTheEstimateErrors) {
     // est = truth + offset was computed in the writer's LVLH; the export recomputes the same truth: ~1e-9 m
     EXPECT_NEAR(num(r[column(h, "err_rel_pos_lvlh_x_m")]), e[0], 1e-9);
     EXPECT_NEAR(num(r[column(h, "err_rel_pos_lvlh_y_m")]), e[1], 1e-9);
+    // At the burn step too: the truth the estimate (t_k⁺) is compared with has the burn's Δv.
+    EXPECT_NEAR(num(r[column(h, "err_rel_vel_lvlh_x_mps")]), e[3], 1e-12);
     EXPECT_NEAR(num(r[column(h, "err_rel_vel_lvlh_y_mps")]), e[4], 1e-12);
+    EXPECT_NEAR(num(r[column(h, "err_rel_vel_mps")]), e.tail<3>().norm(), 1e-12);
     EXPECT_NEAR(num(r[column(h, "err_rel_pos_m")]), e.head<3>().norm(), 1e-9);
     EXPECT_EQ(num(r[column(h, "sigma_rel_pos_lvlh_z_m")]), 0.5);
     if (sc == 2) {

@@ -1,8 +1,9 @@
 #pragma once
 // A small finished run archive for the console tests, written with the ground's own Archive writer: three
 // spacecraft × 20 steps of 10 s on real two-body Keplerian orbits (a = 6878 km, the deputies a few hundred
-// metres off the chief), onboard estimates = truth + known offsets, fuel decreasing, a chief change at step
-// 15. The truth is kept to check exports against.
+// metres off the chief), onboard estimates = truth + known offsets (the relative ones against the truth at t_k⁺
+// of truth_relative.hpp), one burn, fuel decreasing, a chief change at step 15. The truth is kept to check
+// exports against.
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -13,6 +14,7 @@
 #include "astro/elements/orbital_elements.hpp"
 #include "astro/frames/lvlh.hpp"
 #include "ground/archive/archive.hpp"
+#include "ground/console/truth_relative.hpp"
 
 namespace ffsim::ground::console::test {
 
@@ -32,6 +34,9 @@ inline constexpr std::uint32_t kSpacecraft = 3;  // sc_id 1..3
 inline constexpr std::uint64_t kSteps = 20;
 inline constexpr double kDt_s = 10.0;
 inline constexpr std::uint64_t kChiefChangeStep = 15;  // chief 1 → 2 (epoch 2)
+inline constexpr std::uint32_t kBurnSc = 2;            // sc 2 burns at step 7: its NavState(7) includes the Δv
+inline constexpr std::uint64_t kBurnStep = 7;
+inline astro::Vec3 burn_dv() { return {0.002, -0.015, 0.004}; }  // own LVLH, m/s
 
 // The onboard errors put into nav_state (estimate − truth).
 inline astro::Vec3 abs_pos_offset(std::uint32_t sc) { return {1.0 * sc, -2.0, 0.5}; }
@@ -147,13 +152,26 @@ inline TestRun write_test_archive(const std::string& path, const std::string& sc
       nav.chief_epoch(1);
       nav.rel_valid(sc != 1);
       if (sc != 1) {
-        const astro::Vec6 rel = astro::frames::eci_to_lvlh(run.at(1, k), s) + rel_offset(sc);
+        // The estimate at t_k⁺ (after the step's burn) = the truth the console compares it with + the offset.
+        const astro::Vec3 dv = sc == kBurnSc && k == kBurnStep ? burn_dv() : astro::Vec3::Zero();
+        const astro::Vec6 rel = truth_relative_lvlh(run.at(1, k), s, astro::kEgm96, dv) + rel_offset(sc);
         nav.rel_pos_lvlh_m({rel[0], rel[1], rel[2]});
         nav.rel_vel_lvlh_mps({rel[3], rel[4], rel[5]});
         for (const std::size_t d : {0, 6, 11}) nav.rel_cov()[d] = 0.25;
         for (const std::size_t d : {15, 18, 20}) nav.rel_cov()[d] = 1e-6;
       }
       a.insert(nav);
+      if (sc == kBurnSc && k == kBurnStep) {
+        ManeuverReport m;
+        m.sc_id(sc);
+        m.step(k);
+        m.t(t);
+        m.maneuver_id(1);
+        m.dv_lvlh_mps({burn_dv().x(), burn_dv().y(), burn_dv().z()});
+        m.fuel_used_kg(1e-3);
+        m.fuel_left_kg(4.9);
+        a.insert(m);
+      }
     }
   }
   a.commit();

@@ -2,10 +2,12 @@
 // receives only its flight-software part") and its YAML file round trip.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
+#include "astro/constants.hpp"
 #include "services/scenario/scenario.hpp"
 
 namespace ffsim::scenario {
@@ -93,6 +95,31 @@ TEST(FlightSoftwarePart, FromYamlRejectsUnknownKeys) {
   ASSERT_FALSE(back.has_value());
   EXPECT_NE(back.error().message.find("fsw.yaml:"), std::string::npos) << back.error().message;
   EXPECT_NE(back.error().message.find("truth_eci: unknown key"), std::string::npos) << back.error().message;
+}
+
+TEST(FlightSoftwarePart, FromYamlRejectsAnUnknownConstantsSet) {
+  // A typo in `constants` flew EGM96 silently; now it names the value, the allowed sets and the line.
+  const Scenario s = demo();
+  std::string text = to_yaml(*flight_software_part(s, 2));
+  const std::string good = "constants: \"egm96\"";
+  const auto at = text.find(good);
+  ASSERT_NE(at, std::string::npos) << text;
+  text.replace(at, good.size(), "constants: \"egm69\"");
+  const auto back = from_yaml(text, "fsw.yaml");
+  ASSERT_FALSE(back.has_value());
+  const std::string& m = back.error().message;
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  EXPECT_NE(m.find("fsw.yaml:" + std::to_string(line) + ": constants: bad value 'egm69'"), std::string::npos)
+      << m;
+  EXPECT_NE(m.find("(expected egm96|"), std::string::npos) << m;
+  // Every known set is accepted.
+  for (const auto* c : astro::kAllEarthConstants) {
+    std::string ok = to_yaml(*flight_software_part(s, 2));
+    ok.replace(ok.find(good), good.size(), "constants: \"" + std::string(c->name) + "\"");
+    const auto r = from_yaml(ok, "fsw.yaml");
+    ASSERT_TRUE(r.has_value()) << r.error().message;
+    EXPECT_EQ(r->constants, c->name);
+  }
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "services/scenario/detail/yaml_reader.hpp"
+#include "services/scenario/yaml_reader.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <numbers>
 
-namespace ffsim::scenario::detail {
+namespace ffsim::scenario::yaml {
 
 void Diagnostics::error(const YAML::Mark& mark, const std::string& field, const std::string& problem) {
   messages_.push_back(location(mark, field) + ": " + field + ": " + problem);
@@ -240,6 +240,53 @@ bool MapReader::string(const std::string& key, std::string& out, bool required) 
   return true;
 }
 
+bool MapReader::one_of(const std::string& key, std::string& out, const std::vector<std::string>& allowed,
+                       bool required) {
+  std::string text;
+  if (!string(key, text, required)) return false;
+  if (std::find(allowed.begin(), allowed.end(), text) != allowed.end()) {
+    out = text;
+    return true;
+  }
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : "|") + a;
+  error(key, "bad value '" + text + "' (expected " + list + ")");
+  return false;
+}
+
+bool MapReader::vec3(const std::string& key, double (&out)[3], bool required) {
+  const YAML::Node n = node(key);
+  if (!n.IsDefined()) {
+    if (required) missing(key);
+    return false;
+  }
+  if (!n.IsSequence() || n.size() != 3) {
+    error(key, "wrong type: expected a list of 3 numbers [x, y, z]");
+    return false;
+  }
+  double v[3];
+  for (std::size_t k = 0; k < 3; ++k) {
+    const YAML::Node e = n[k];
+    const std::string f = index_field(field(key), k);
+    if (!e.IsScalar()) {
+      diag_.error(e.Mark(), f, "wrong type: expected a number");
+      return false;
+    }
+    try {
+      v[k] = e.as<double>();
+    } catch (const YAML::Exception&) {
+      diag_.error(e.Mark(), f, "wrong type: expected a number, got '" + e.Scalar() + "'");
+      return false;
+    }
+    if (!std::isfinite(v[k])) {
+      diag_.error(e.Mark(), f, "expected a finite number, got '" + e.Scalar() + "'");
+      return false;
+    }
+  }
+  for (int k = 0; k < 3; ++k) out[k] = v[k];
+  return true;
+}
+
 void MapReader::finish() {
   if (!valid_) return;
   for (const auto& [key, value] : entries_) {
@@ -254,4 +301,4 @@ void MapReader::finish() {
   }
 }
 
-}  // namespace ffsim::scenario::detail
+}  // namespace ffsim::scenario::yaml

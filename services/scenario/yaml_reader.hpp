@@ -1,8 +1,10 @@
 #pragma once
-// Strict, located reading of YAML maps for the scenario loader and the flight-software file: every key must
-// be asked for (else "unknown key"), every value has a type and a range, and every problem is recorded as
-// "FILE:LINE: FIELD: problem" (LINE 1-based from yaml-cpp's Mark; a value that came from `--set K=V` is
-// located as "FILE: --set K=V"). Problems are collected, not thrown; the caller reports them all at once.
+// The one strict, located YAML reader of ffsim's input files: the scenario, the flight-software file of a
+// spacecraft (services/scenario), the `ffsim astro compare` case files (app/astro_case_yaml) and the
+// scenario recorded in an archive (ground/console/archive_data). Every key must be asked for (else "unknown
+// key"), every value has a type and a range, and every problem is recorded as "FILE:LINE: FIELD: problem"
+// (LINE 1-based from yaml-cpp's Mark; a value that came from `--set K=V` is located as "FILE: --set K=V").
+// Problems are collected, not thrown; the caller reports them all at once.
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
@@ -13,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-namespace ffsim::scenario::detail {
+namespace ffsim::scenario::yaml {
 
 class Diagnostics {
  public:
@@ -62,6 +64,7 @@ class MapReader {
 
   bool has(const std::string& key) const;
   std::string field(const std::string& key) const { return join_field(field_, key); }
+  const std::string& path() const { return field_; }  // this map's own display path
   YAML::Mark mark() const { return mark_; }
   YAML::Mark mark_of(const std::string& key) const;  // the key's mark (the map's when absent)
   YAML::Node node(const std::string& key);           // marks the key as known; undefined when absent
@@ -86,6 +89,11 @@ class MapReader {
               bool required = false);
   bool boolean(const std::string& key, bool& out, bool required = false);
   bool string(const std::string& key, std::string& out, bool required = false);
+  // A string that must be one of `allowed`: else "bad value 'X' (expected a|b|c)".
+  bool one_of(const std::string& key, std::string& out, const std::vector<std::string>& allowed,
+              bool required = false);
+  // A sequence of exactly 3 numbers [x, y, z] (out[0..2]).
+  bool vec3(const std::string& key, double (&out)[3], bool required = false);
   template <class E>
   bool enumeration(const std::string& key, E& out, const std::vector<std::pair<std::string, E>>& names,
                    bool required = false) {
@@ -120,4 +128,4 @@ class MapReader {
   YAML::Node scratch_;
 };
 
-}  // namespace ffsim::scenario::detail
+}  // namespace ffsim::scenario::yaml

@@ -1,0 +1,1 @@
+ffsim_add_unit_test(base_teardown_deadline_test SOURCES teardown_deadline_test.cpp DEPS ffsim_base)
