@@ -5,7 +5,7 @@
 // single-impulse energy matching (4.55)–(4.56).
 // Frame: LVLH of astro/frames/lvlh.hpp; state [x y z ẋ ẏ ż] in m and m/s; α is the phase at t = 0 measured so
 // that x = ρx sin(nt + α) (α = 0: the deputy crosses the chief's orbit plane going up at t = 0 for a PCO).
-// Valid: CW generators assume a circular chief and |ρ| ≪ a (astro/formation/element_formations.hpp for larger ρ).
+// Valid: CW generators assume a circular chief and |ρ| ≪ a (larger ρ: element_formations.hpp).
 #include "astro/relative/nonlinear.hpp"
 #include "astro/types.hpp"
 #include "base/result.hpp"

@@ -1,8 +1,8 @@
 #pragma once
 // ffsim-world's DDS shell (DESIGN §4): the lockstep clock around WorldCore.
 //   topics written: ffsim/sim/sensors (one writer per spacecraft partition sc/<id>), ffsim/sim/truth,
-//                   ffsim/sim/step_status; ffsim/tm/playback/truth, ffsim/tm/playback/step_status (replay to a
-//                   new ground session, DESIGN §6)
+//                   ffsim/sim/step_status; ffsim/tm/playback/truth, ffsim/tm/playback/step_status (replay to
+//                   a new ground session, DESIGN §6)
 //   topics read:    ffsim/sim/ready, ffsim/sim/actuation, ffsim/sim/ground_step, ffsim/ground/chief,
 //                   ffsim/ground/guidance, ffsim/ground/watermark (what to keep for a replay)
 // Step k: SensorFrame(k) to each live spacecraft (truth at t_k, live set, chief and guidance in force) and
@@ -29,8 +29,8 @@ struct WorldNodeOptions {
   bool expect_ground = true;
   double realtime_factor = 0.0;  // > 0: step k starts no earlier than wall k·dt/R (the barrier is kept)
   bool progress = false;         // progress lines (JSON) on stdout for the launcher
-  // Called with the exit code when the step loop is done (or failed), before the DDS endpoints and participant
-  // are torn down (main puts a deadline on the teardown with it: Fast DDS 2.9 can deadlock there).
+  // Called with the exit code when the step loop is done (or failed), before the DDS endpoints and
+  // participant are torn down (main bounds the teardown with it: Fast DDS 2.9 can deadlock there).
   std::function<void(int)> on_loop_end;
 };
 

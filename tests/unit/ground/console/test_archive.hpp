@@ -1,9 +1,9 @@
 #pragma once
 // A small finished run archive for the console tests, written with the ground's own Archive writer: three
 // spacecraft × 20 steps of 10 s on real two-body Keplerian orbits (a = 6878 km, the deputies a few hundred
-// metres off the chief), onboard estimates = truth + known offsets (the relative ones against the truth at t_k⁺
-// of truth_relative.hpp), one burn, fuel decreasing, a chief change at step 15. The truth is kept to check
-// exports against.
+// metres off the chief), onboard estimates = truth + known offsets (the relative ones against the truth at
+// t_k⁺ of truth_relative.hpp), one burn, fuel decreasing, a chief change at step 15. The truth is kept to
+// check exports against.
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -34,7 +34,7 @@ inline constexpr std::uint32_t kSpacecraft = 3;  // sc_id 1..3
 inline constexpr std::uint64_t kSteps = 20;
 inline constexpr double kDt_s = 10.0;
 inline constexpr std::uint64_t kChiefChangeStep = 15;  // chief 1 → 2 (epoch 2)
-inline constexpr std::uint32_t kBurnSc = 2;            // sc 2 burns at step 7: its NavState(7) includes the Δv
+inline constexpr std::uint32_t kBurnSc = 2;  // sc 2 burns at step 7: its NavState(7) includes the Δv
 inline constexpr std::uint64_t kBurnStep = 7;
 inline astro::Vec3 burn_dv() { return {0.002, -0.015, 0.004}; }  // own LVLH, m/s
 
