@@ -22,6 +22,11 @@ inline constexpr double kSecondsPerDay = 86400.0;
 inline constexpr double kJdJ2000 = 2451545.0;     // 2000-01-01T12:00:00 (TT; used here on the UTC scale)
 inline constexpr double kJdMinusMjd = 2400000.5;  // JD = MJD + 2400000.5
 inline constexpr double kDaysPerJulianCentury = 36525.0;
+// The span the time models are valid for (the GMST series is fitted to 1900–2100, above): the MJD days of
+// 1900-01-01 and 2100-12-31 (recomputed from the proleptic Gregorian calendar, MJD 0 = 1858-11-17). A scenario
+// epoch outside it is refused.
+inline constexpr std::int64_t kFirstModelledMjd = 15020;
+inline constexpr std::int64_t kLastModelledMjd = 88433;
 
 // A broken-down UTC calendar date and time.
 struct CalendarUtc {

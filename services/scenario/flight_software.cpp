@@ -145,7 +145,8 @@ Result<FlightSoftwareConfig> from_yaml(const std::string& yaml_text, const std::
   top.string("epoch_utc", c.epoch_utc);
   std::int64_t mjd = 0;
   double sod = 0.0;
-  const bool has_mjd = top.integer("epoch_mjd_day", mjd, 0, 200000, true);
+  const bool has_mjd =
+      top.integer("epoch_mjd_day", mjd, astro::time::kFirstModelledMjd, astro::time::kLastModelledMjd, true);
   const bool has_sod = top.number("epoch_seconds_of_day", sod, Range::half_open(0.0, 86400.0), true);
   if (has_mjd && has_sod) c.epoch = astro::time::Epoch::from_mjd(mjd, sod);
   top.number("dt_s", c.dt_s, Range::positive(), true);

@@ -194,7 +194,12 @@ class Loader {
     top.string("name", s_.name);
     if (top.string("epoch_utc", s_.epoch_utc, true)) {
       auto ep = astro::time::Epoch::parse_iso8601(s_.epoch_utc);
-      if (ep) {
+      if (ep &&
+          (ep->mjd_day() < astro::time::kFirstModelledMjd || ep->mjd_day() > astro::time::kLastModelledMjd)) {
+        top.error("epoch_utc",
+                  "epoch '" + s_.epoch_utc +
+                      "' is outside 1900-01-01 … 2100-12-31, the span the time models are valid for");
+      } else if (ep) {
         s_.epoch = *ep;
       } else {
         top.error("epoch_utc", "bad epoch '" + s_.epoch_utc + "': " + ep.error().message);

@@ -113,6 +113,15 @@ TEST(ScenarioErrors, BadEnum) {
 TEST(ScenarioErrors, BadEpoch) {
   expect_error(variant(2, "epoch_utc: \"2025-13-01T00:00:00Z\""), "bad.yaml:2", "epoch_utc", "bad epoch");
 }
+// Found by tests/fuzz/fuzz_scenario: an epoch the models are not valid for loaded, and its flight-software part
+// then did not read back. Both ends of the span are accepted, a day outside either is refused.
+TEST(ScenarioErrors, EpochOutsideTheModelledSpan) {
+  expect_error(variant(2, "epoch_utc: \"1899-12-31T23:59:59Z\""), "bad.yaml:2", "epoch_utc",
+               "outside 1900-01-01");
+  expect_error(variant(2, "epoch_utc: \"2101-01-01T00:00:00Z\""), "bad.yaml:2", "epoch_utc", "2100-12-31");
+  EXPECT_TRUE(load_scenario_text(variant(2, "epoch_utc: \"1900-01-01T00:00:00Z\""), "ok.yaml").has_value());
+  EXPECT_TRUE(load_scenario_text(variant(2, "epoch_utc: \"2100-12-31T12:00:00Z\""), "ok.yaml").has_value());
+}
 TEST(ScenarioErrors, DuplicateScId) {
   expect_error(variant(17, "  - sc_id: 2"), "bad.yaml:17", "spacecraft[2].sc_id",
                "duplicate sc_id 2 (first at line 15)");
