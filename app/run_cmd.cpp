@@ -215,8 +215,7 @@ int run(const RunOptions& o) {
   const auto wall0 = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point world_done{};
   bool terminated = false, force_killed = false;
-  // ground.restart: on-failure (DESIGN §6): a ground that dies while the world runs is started again once,
-  // with
+  // ground.restart: on-failure (DESIGN §6): a ground that dies while the world runs is started again once, with
   // --resume, after its old participant's lease has expired everywhere (2 s lease, 0.5 s announcements):
   // before that, a participant announcing ffsim:ground=0 is taken for an impostor (services/bus).
   int ground_restarts = 0;

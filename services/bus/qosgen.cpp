@@ -1,9 +1,8 @@
 // ffsim-qosgen: writes the QoS table (qos_table.hpp) and the topic table (topics.hpp) as
-//   --xml FILE       the Fast DDS XML profile (ffsim.participant, ffsim.<row>.writer / .reader), the base of
-//   a
-//                    user's --qos file, and
+//   --xml FILE       the Fast DDS XML profile (ffsim.participant, ffsim.<row>.writer / .reader), the base
+//                    of a user's --qos file, and
 //   --c-header FILE  the C header the Cyclone DDS probes use: the same rows, the topics and the loopback
-//   config.
+//                    config.
 // Run by the build; nothing it writes is committed.
 #include <cmath>
 #include <cstdio>
