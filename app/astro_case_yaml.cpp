@@ -8,6 +8,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
@@ -35,7 +36,7 @@ class CaseParser {
     expect_map(root, "(top level)");
     check_keys(root, "",
                {"name", "title", "source", "epoch", "constants", "truth", "chief", "deputies", "models",
-                "duration_s", "duration_orbits", "output_step_s"});
+                "duration_s", "duration_orbits", "output_step_s", "init", "elements_are"});
     CompareCase c;
     c.name = get_string(required(root, "name", ""), "name");
     if (auto n = root["title"]) c.title = get_string(n, "title");
@@ -47,6 +48,18 @@ class CaseParser {
     }
     if (auto n = root["constants"]) c.earth = parse_constants(n);
     parse_truth(required(root, "truth", ""), c);
+    if (auto n = root["init"]) c.start = parse_start(n, "init");
+    if (auto n = root["elements_are"]) {
+      const std::string v = get_string(n, "elements_are");
+      if (v == "mean") {
+        c.elements_are = astro::compare::ElementConvention::mean;
+      } else if (v == "osculating") {
+        c.elements_are = astro::compare::ElementConvention::osculating;
+      } else {
+        fail(n, "elements_are", fmt::format("'{}': expected mean or osculating", v));
+      }
+    }
+    elements_are_ = c.elements_are;
     c.chief = parse_spacecraft(required(root, "chief", ""), "chief", false);
     const YAML::Node deps = required(root, "deputies", "");
     if (!deps.IsSequence() || deps.size() == 0)
@@ -231,6 +244,21 @@ class CaseParser {
     return el;
   }
 
+  astro::compare::ModelStart parse_start(const YAML::Node& n, std::string_view field) const {
+    const std::string v = get_string(n, field);
+    if (v == "elements") return astro::compare::ModelStart::elements;
+    if (v == "state") return astro::compare::ModelStart::state;
+    fail(n, field, fmt::format("'{}': expected elements or state", v));
+  }
+
+  void check_convention(const YAML::Node& at, std::string_view field,
+                        astro::compare::ElementConvention given) const {
+    if (elements_are_ && *elements_are_ != given) {
+      fail(at, field,
+           fmt::format("the case says elements_are: {}", astro::compare::convention_name(*elements_are_)));
+    }
+  }
+
   void parse_pos_vel(const YAML::Node& n, const std::string& path, astro::Vec3& pos, astro::Vec3& vel) {
     expect_map(n, path);
     check_keys(n, path, {"pos_m", "vel_mps"});
@@ -243,11 +271,11 @@ class CaseParser {
     if (deputy) {
       check_keys(n, path,
                  {"name", "mass_kg", "cd_area_over_mass_m2pkg", "osculating_elements", "mean_elements", "eci",
-                  "relative_lvlh"});
+                  "relative_lvlh", "elements", "init"});
     } else {
-      check_keys(
-          n, path,
-          {"name", "mass_kg", "cd_area_over_mass_m2pkg", "osculating_elements", "mean_elements", "eci"});
+      check_keys(n, path,
+                 {"name", "mass_kg", "cd_area_over_mass_m2pkg", "osculating_elements", "mean_elements", "eci",
+                  "elements"});
     }
     SpacecraftCase sc;
     if (auto v = n["name"]) sc.name = get_string(v, join(path, "name"));
@@ -259,13 +287,28 @@ class CaseParser {
       sc.cd_area_over_mass_m2pkg = get_double(v, join(path, "cd_area_over_mass_m2pkg"));
       if (*sc.cd_area_over_mass_m2pkg < 0.0) fail(v, join(path, "cd_area_over_mass_m2pkg"), "must be ≥ 0");
     }
+    if (auto v = n["init"]) sc.start = parse_start(v, join(path, "init"));
     int given = 0;
+    if (auto v = n["elements"]) {
+      // `elements:` takes its convention from the case's elements_are; it is never guessed.
+      if (!elements_are_) {
+        fail(v, join(path, "elements"),
+             "say which elements these are: elements_are: mean|osculating (or use mean_elements or "
+             "osculating_elements)");
+      }
+      sc.init = *elements_are_ == astro::compare::ElementConvention::mean ? InitKind::mean_elements
+                                                                          : InitKind::osculating_elements;
+      sc.elements = parse_elements(v, join(path, "elements"));
+      ++given;
+    }
     if (auto v = n["osculating_elements"]) {
+      check_convention(v, join(path, "osculating_elements"), astro::compare::ElementConvention::osculating);
       sc.init = InitKind::osculating_elements;
       sc.elements = parse_elements(v, join(path, "osculating_elements"));
       ++given;
     }
     if (auto v = n["mean_elements"]) {
+      check_convention(v, join(path, "mean_elements"), astro::compare::ElementConvention::mean);
       sc.init = InitKind::mean_elements;
       sc.elements = parse_elements(v, join(path, "mean_elements"));
       ++given;
@@ -282,8 +325,8 @@ class CaseParser {
       sc.rel_lvlh << p, w;
       ++given;
     }
-    const char* choices = deputy ? "osculating_elements, mean_elements, eci or relative_lvlh"
-                                 : "osculating_elements, mean_elements or eci";
+    const char* choices = deputy ? "elements, osculating_elements, mean_elements, eci or relative_lvlh"
+                                 : "elements, osculating_elements, mean_elements or eci";
     if (given == 0) fail(n, path, fmt::format("missing field: the initial state ({})", choices));
     if (given > 1) fail(n, path, fmt::format("give exactly one initial state ({})", choices));
     return sc;
@@ -311,6 +354,7 @@ class CaseParser {
   }
 
   std::string file_;
+  std::optional<astro::compare::ElementConvention> elements_are_;
 };
 
 }  // namespace

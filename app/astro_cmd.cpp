@@ -50,14 +50,21 @@ void print_table(const astro::compare::CompareCase& c, const astro::compare::Com
       "truth: constants {}, zonal degree {}, drag {}, preset {}; {} samples over {:.0f} s ({:.2f} h)\n",
       c.earth.name, c.truth.zonal_degree, drag_name(c.truth.drag), c.truth.precise ? "precise" : "default",
       r.samples, r.duration_s, r.duration_s / 3600.0);
+  if (c.elements_are) {
+    fmt::print("elements_are: {} (stated by the case)\n", astro::compare::convention_name(*c.elements_are));
+  }
+  for (const auto& d : r.starts) {
+    fmt::print("start {}: given as {}; init {}{}{}\n", d.deputy, d.given, astro::compare::start_name(d.start),
+               d.mean_from.empty() ? "" : "; mean elements ", d.mean_from);
+  }
   fmt::print("errors = model − truth in the chief's osculating LVLH; max |e|, RMS, final (signed)\n");
-  fmt::print("{:<12} {:<13}|{:^32}|{:^32}|{:^32}|{:^32}|{:^32}\n", "", "", "radial x [m]",
+  fmt::print("{:<12} {:<13} {:<22}|{:^32}|{:^32}|{:^32}|{:^32}|{:^32}\n", "", "", "", "radial x [m]",
              "along-track y [m]", "cross-track z [m]", "range [m]", "range-rate [mm/s]");
-  fmt::print("{:<12} {:<13}", "deputy", "model");
+  fmt::print("{:<12} {:<13} {:<22}", "deputy", "model", "init");
   for (int q = 0; q < 5; ++q) fmt::print("|{:>10} {:>10} {:>10}", "max", "rms", "final");
   fmt::print("\n");
   for (const auto& m : r.rows) {
-    fmt::print("{:<12} {:<13}", m.deputy, m.model);
+    fmt::print("{:<12} {:<13} {:<22}", m.deputy, m.model, m.init);
     auto cols = [](const astro::compare::ErrorStats& s, double scale) {
       fmt::print("|{:>10.4g} {:>10.4g} {:>10.4g}", s.max_abs * scale, s.rms * scale, s.final_value * scale);
     };
@@ -93,6 +100,9 @@ int run_compare_command(const CompareOptions& o) {
       j["case"] = c.name;
       j["deputy"] = m.deputy;
       j["model"] = m.model;
+      j["start"] = std::string(astro::compare::start_name(m.start));
+      j["init"] = m.init;
+      if (c.elements_are) j["elements_are"] = std::string(astro::compare::convention_name(*c.elements_are));
       j["samples"] = report->samples;
       j["duration_s"] = report->duration_s;
       j["radial_m"] = stats_json(m.radial_m);

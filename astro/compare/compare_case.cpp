@@ -5,9 +5,11 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <utility>
 
 #include "astro/elements/brouwer.hpp"
+#include "astro/formation/element_mapping.hpp"
 #include "astro/frames/lvlh.hpp"
 #include "astro/propagation/propagator.hpp"
 #include "astro/relative/cw.hpp"
@@ -46,6 +48,52 @@ bool mean_native(ModelKind k) {
 bool sequential(ModelKind k) {
   return k == ModelKind::nonlinear || k == ModelKind::nonlinear_j2 || k == ModelKind::vadali ||
          k == ModelKind::ss_drag_ecc;
+}
+
+bool element_given(InitKind k) { return k == InitKind::osculating_elements || k == InitKind::mean_elements; }
+
+// Models with an element form (issue 19 item 1): ga from δæ, the others from δǣ.
+bool has_element_form(ModelKind k) { return k == ModelKind::ga || k == ModelKind::vadali || mean_native(k); }
+
+double wrap_pi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+// æ_d − æ_c = [δa δθ δi δq1 δq2 δΩ] (m, rad, –), angles wrapped to (−π, π].
+Vec6 element_difference(const NonsingularElements& d, const NonsingularElements& c) {
+  Vec6 v;
+  v << d.a_m - c.a_m, wrap_pi(d.theta_rad - c.theta_rad), d.i_rad - c.i_rad, d.q1 - c.q1, d.q2 - c.q2,
+      wrap_pi(d.raan_rad - c.raan_rad);
+  return v;
+}
+
+// Osculating and Brouwer-mean nonsingular elements of a spacecraft at t0: the given ones exactly, the other
+// kind through App. E (mean → osculating) or its inverse; a state-given spacecraft from its state.
+struct ElementPair {
+  NonsingularElements osc, mean;
+  bool mean_given = false;
+};
+
+Result<ElementPair> element_pair(const SpacecraftCase& sc, const StateEci& state0,
+                                 const EarthConstants& earth) {
+  ElementPair p;
+  if (element_given(sc.init)) {
+    auto ns = elements::to_nonsingular(sc.elements);
+    if (!ns) return tl::unexpected(ns.error());
+    if (sc.init == InitKind::mean_elements) {
+      p.mean = *ns;
+      p.osc = elements::mean_to_osculating(*ns, earth);
+      p.mean_given = true;
+      return p;
+    }
+    p.osc = *ns;
+  } else {
+    auto ns = elements::to_nonsingular(state0, earth.mu_m3ps2);
+    if (!ns) return tl::unexpected(ns.error());
+    p.osc = *ns;
+  }
+  auto m = elements::osculating_to_mean(p.osc, earth);
+  if (!m) return tl::unexpected(m.error());
+  p.mean = *m;
+  return p;
 }
 
 Result<StateEci> state_from_elements(const SpacecraftCase& sc, const EarthConstants& earth) {
@@ -101,23 +149,29 @@ struct Setup {
   NonsingularElements chief_mean, deputy_mean;
   ChiefReference chief_osc_ref, chief_mean_ref;
   double density0_kgpm3, cdam_chief, cdam_deputy;
+  // Element start (nullopt: state start): δæ, δǣ at t0 and where δǣ came from.
+  std::optional<Vec6> d_osc, d_mean;
+  bool mean_given = false;
 };
 
 Vec3 chief_perturbation(const Setup& s, double t, const StateEci& chief) {
   return s.chief_force->perturbing_acceleration(t, chief.pos_eci_m, chief.vel_eci_mps, s.chief_mass_kg);
 }
 
-// Mean relative LVLH state (two-body frame rate) → osculating LVLH at t.
+// Mean relative LVLH state → osculating LVLH at t. The mean state's frame rate is two-body (the SS family)
+// or, with j2_frame, that of the J2 acceleration at the mean chief (ga-mean: GimAlfriendModel's convention).
 class MeanMapper {
  public:
-  explicit MeanMapper(const Setup& s) : s_(s), chief_(s.chief_mean_ref, true) {}
+  MeanMapper(const Setup& s, bool j2_frame) : s_(s), j2_frame_(j2_frame), chief_(s.chief_mean_ref, true) {}
   Result<Vec6> to_osculating(const Vec6& x_mean, double t) const {
     const EarthConstants& earth = s_.c->earth;
     auto cm = chief_.chief_mean_at(t);
     if (!cm) return fail(cm, "chief mean elements");
     auto cm_eci = elements::to_state(*cm, earth.mu_m3ps2);
     if (!cm_eci) return fail(cm_eci, "chief mean state");
-    auto dm = elements::to_nonsingular(frames::lvlh_to_eci(*cm_eci, x_mean), earth.mu_m3ps2);
+    const Vec3 acc_j2 = relative::j2_gravity_eci(cm_eci->pos_eci_m, earth);
+    auto dm = elements::to_nonsingular(frames::lvlh_to_eci(*cm_eci, x_mean, j2_frame_ ? &acc_j2 : nullptr),
+                                       earth.mu_m3ps2);
     if (!dm) return fail(dm, "deputy mean elements");
     auto co = elements::to_state(elements::mean_to_osculating(*cm, earth), earth.mu_m3ps2);
     auto dosc = elements::to_state(elements::mean_to_osculating(*dm, earth), earth.mu_m3ps2);
@@ -129,6 +183,7 @@ class MeanMapper {
 
  private:
   const Setup& s_;
+  bool j2_frame_;
   relative::GimAlfriendModel chief_;  // only its secular J2 propagation of the chief's mean elements is used
 };
 
@@ -145,10 +200,11 @@ Result<std::unique_ptr<relative::RelativeModel>> make_model(ModelKind k, const S
     case ModelKind::nonlinear_j2:
       return P(std::make_unique<relative::NonlinearJ2Model>(s.chief0, 0.0, earth));
     case ModelKind::ss:
-      return P(std::make_unique<relative::SsJ2Model>(s.chief_mean_ref));
+      return P(std::make_unique<relative::SsJ2Model>(relative::ss_reference_from_mean(s.chief_mean_ref)));
     case ModelKind::ss_drag: {
       const double ib = relative::ss_inv_beta(s.density0_kgpm3, s.cdam_chief, s.chief_mean_ref.a_m);
-      return P(std::make_unique<relative::SsDragCircularModel>(s.chief_mean_ref, ib));
+      return P(std::make_unique<relative::SsDragCircularModel>(
+          relative::ss_reference_from_mean(s.chief_mean_ref), ib));
     }
     case ModelKind::ss_drag_ecc: {
       relative::SsDragEccentricParams p;
@@ -166,20 +222,67 @@ Result<std::unique_ptr<relative::RelativeModel>> make_model(ModelKind k, const S
   return make_error(ErrorCode::invalid_argument, "unknown model");
 }
 
+// Which start model k has for this deputy, and how its initial condition was built.
+std::string init_detail(ModelKind k, const Setup& s) {
+  if (!s.d_osc || !has_element_form(k)) return "state";
+  if (k == ModelKind::ga) return "δæ osc, D(t0)";
+  const char* from = s.mean_given ? "" : " (from osc)";
+  if (k == ModelKind::ga_mean) return fmt::format("δǣ mean{}", from);
+  if (k == ModelKind::vadali) return fmt::format("ΣDδǣ mean{}", from);
+  if (k == ModelKind::ss || k == ModelKind::ss_drag) return fmt::format("Σ̄δǣ+SS ẏ0 mean{}", from);
+  return fmt::format("Σ̄δǣ mean{}", from);
+}
+
 Result<std::vector<Vec6>> predict(ModelKind k, const Setup& s, const std::vector<double>& times) {
+  const EarthConstants& earth = s.c->earth;
+  const bool from_elements = s.d_osc.has_value() && has_element_form(k);
+  const MeanMapper mapper(s, k == ModelKind::ga_mean);
+  std::vector<Vec6> out;
+  out.reserve(times.size());
+  if (from_elements && (k == ModelKind::ga || k == ModelKind::ga_mean)) {
+    // The geometric method itself: x(t) = Σ(t) D(t) φ̄(t, t0) D⁻¹(t0) δæ(t0), or Σ̄(t) φ̄(t, t0) δǣ(t0).
+    const relative::GimAlfriendModel ga(s.chief_mean_ref, k == ModelKind::ga_mean);
+    for (const double t : times) {
+      Result<Vec6> x =
+          k == ModelKind::ga
+              ? ga.propagate_elements(*s.d_osc, 0.0, t)
+              : ga.element_jacobian(0.0, t).map([&](const Mat6& j) { return Vec6(j * *s.d_mean); });
+      if (!x) return fail(x, fmt::format("{} at t = {} s", model_name(k), t));
+      if (k == ModelKind::ga) {
+        out.push_back(*x);
+        continue;
+      }
+      auto osc = mapper.to_osculating(*x, t);
+      if (!osc) return fail(osc, fmt::format("{}: mean → osculating at t = {} s", model_name(k), t));
+      out.push_back(*osc);
+    }
+    return out;
+  }
   auto model = make_model(k, s);
   if (!model) return tl::unexpected(model.error());
-  const EarthConstants& earth = s.c->earth;
   Vec6 x0 = s.x0_osc;
-  if (mean_native(k)) {
+  if (from_elements && k == ModelKind::vadali) {
+    // x0 = Σ(t0) D(t0) δǣ(t0): the osculating LVLH state, J2 frame rate, to first order in δǣ.
+    auto j = relative::GimAlfriendModel(s.chief_mean_ref, false).element_jacobian(0.0, 0.0);
+    if (!j) return fail(j, "vadali: Σ(t0) D(t0)");
+    x0 = *j * *s.d_mean;
+  } else if (from_elements) {
+    // Σ̄(t0): the chief-mean LVLH (two-body frame rate, as MeanMapper reads it) per unit δǣ.
+    auto j = formation::lvlh_from_delta_elements_matrix(s.chief_mean, earth.mu_m3ps2);
+    if (!j) return fail(j, fmt::format("{}: Σ̄(t0)", model_name(k)));
+    x0 = *j * *s.d_mean;
+    if (k == ModelKind::ss || k == ModelKind::ss_drag) {
+      const auto ref = relative::ss_reference_from_mean(s.chief_mean_ref);
+      x0 = relative::ss_start_from_mean_lvlh(x0, (*s.d_mean)(0),
+                                             relative::ss_constants(ref.a_m, ref.i_rad, ref.earth));
+    }
+  } else if (mean_native(k)) {
     auto cm = elements::to_state(s.chief_mean, earth.mu_m3ps2);
     auto dm = elements::to_state(s.deputy_mean, earth.mu_m3ps2);
     if (!cm || !dm) return make_error(ErrorCode::invalid_argument, "mean elements do not map to a state");
-    x0 = frames::eci_to_lvlh(*cm, *dm);
+    const Vec3 acc_j2 = relative::j2_gravity_eci(cm->pos_eci_m, earth);
+    x0 = frames::eci_to_lvlh(*cm, *dm, k == ModelKind::ga_mean ? &acc_j2 : nullptr);
   }
-  const MeanMapper mapper(s);
-  std::vector<Vec6> out;
-  out.reserve(times.size());
   Vec6 x = x0;
   double t_prev = 0.0;
   for (const double t : times) {
@@ -227,6 +330,16 @@ std::string_view model_name(ModelKind kind) {
 
 std::span<const std::string_view> model_names() { return kNames; }
 
+std::string_view start_name(ModelStart st) { return st == ModelStart::elements ? "elements" : "state"; }
+
+std::string_view convention_name(ElementConvention cv) {
+  return cv == ElementConvention::mean ? "mean" : "osculating";
+}
+
+ModelStart start_of(const CompareCase& c, const SpacecraftCase& d) {
+  return d.start.value_or(c.start.value_or(element_given(d.init) ? ModelStart::elements : ModelStart::state));
+}
+
 Result<void> check_case(const CompareCase& c) {
   if (!(c.duration_s > 0.0) || !std::isfinite(c.duration_s)) {
     return make_error(ErrorCode::invalid_argument, fmt::format("duration = {} s: must be > 0", c.duration_s));
@@ -256,6 +369,29 @@ Result<void> check_case(const CompareCase& c) {
     if (!(d.mass_kg > 0.0)) {
       return make_error(ErrorCode::invalid_argument,
                         fmt::format("{}.mass_kg = {}: must be > 0", where, d.mass_kg));
+    }
+    if (start_of(c, d) == ModelStart::elements && !element_given(d.init)) {
+      return make_error(ErrorCode::invalid_argument,
+                        fmt::format("{}: init = elements needs the deputy in mean_elements or "
+                                    "osculating_elements (it is given as a state)",
+                                    where));
+    }
+  }
+  if (c.elements_are) {
+    const InitKind want =
+        *c.elements_are == ElementConvention::mean ? InitKind::mean_elements : InitKind::osculating_elements;
+    auto check = [&](const SpacecraftCase& sc, const std::string& where) -> Result<void> {
+      if (element_given(sc.init) && sc.init != want) {
+        return make_error(ErrorCode::invalid_argument,
+                          fmt::format("{}: given in {} elements, but the case says elements_are: {}", where,
+                                      sc.init == InitKind::mean_elements ? "mean" : "osculating",
+                                      convention_name(*c.elements_are)));
+      }
+      return {};
+    };
+    if (auto r = check(c.chief, "chief"); !r) return r;
+    for (std::size_t i = 0; i < c.deputies.size(); ++i) {
+      if (auto r = check(c.deputies[i], fmt::format("deputies[{}]", i)); !r) return r;
     }
   }
   if (!(c.chief.mass_kg > 0.0)) {
@@ -326,12 +462,13 @@ Result<CompareReport> run_compare(const CompareCase& c, const ProgressFn& progre
       report(truth_share * static_cast<double>(k) / static_cast<double>(times.size()), "truth");
   }
 
-  // Models, from the same truth initial condition.
+  // Models. The chief's reference elements: the given ones where the case gives elements.
+  auto chief_pair = element_pair(c.chief, *chief0, earth);
+  if (!chief_pair) return fail(chief_pair, "chief mean elements (Brouwer)");
   auto chief_osc_el = elements::to_classical(*chief0, earth.mu_m3ps2);
   if (!chief_osc_el) return fail(chief_osc_el, "chief osculating elements");
-  auto chief_mean = mean_of(*chief0, earth);
-  if (!chief_mean) return fail(chief_mean, "chief mean elements (Brouwer)");
-  auto chief_mean_el = elements::to_classical(*chief_mean);
+  const NonsingularElements chief_mean = chief_pair->mean;
+  auto chief_mean_el = elements::to_classical(chief_mean);
   if (!chief_mean_el) return fail(chief_mean_el, "chief mean classical elements");
 
   CompareReport out;
@@ -340,6 +477,7 @@ Result<CompareReport> run_compare(const CompareCase& c, const ProgressFn& progre
   out.truth_range0_m = range_of(truth.front().front());
   int done = 0;
   for (std::size_t i = 0; i < c.deputies.size(); ++i) {
+    const auto& dep = c.deputies[i];
     auto dm = mean_of(deputy0[i], earth);
     if (!dm) return fail(dm, fmt::format("deputies[{}] mean elements (Brouwer)", i));
     Setup s{&c,
@@ -349,17 +487,45 @@ Result<CompareReport> run_compare(const CompareCase& c, const ProgressFn& progre
             c.chief.mass_kg,
             truth[i].front(),
             *chief_osc_el,
-            *chief_mean,
+            chief_mean,
             *dm,
             ChiefReference::from_elements(*chief_osc_el, 0.0, earth),
             ChiefReference::from_elements(*chief_mean_el, 0.0, earth),
             chief_force.density_kgpm3(0.0, chief0->pos_eci_m),
             force_config(c, c.chief).cd_area_over_mass_m2pkg,
-            force_config(c, c.deputies[i]).cd_area_over_mass_m2pkg};
+            force_config(c, dep).cd_area_over_mass_m2pkg,
+            std::nullopt,
+            std::nullopt,
+            false};
+    const ModelStart start = start_of(c, dep);
+    DeputyStart ds{dep.name, start, "", ""};
+    switch (dep.init) {
+      case InitKind::mean_elements:
+        ds.given = "mean elements";
+        break;
+      case InitKind::osculating_elements:
+        ds.given = "osculating elements";
+        break;
+      case InitKind::eci:
+        ds.given = "eci state";
+        break;
+      case InitKind::relative_lvlh:
+        ds.given = "relative lvlh state";
+        break;
+    }
+    if (start == ModelStart::elements) {
+      auto dp = element_pair(dep, deputy0[i], earth);
+      if (!dp) return fail(dp, fmt::format("deputies[{}] elements", i));
+      s.d_osc = element_difference(dp->osc, chief_pair->osc);
+      s.d_mean = element_difference(dp->mean, chief_pair->mean);
+      s.mean_given = dp->mean_given && chief_pair->mean_given;
+      ds.mean_from = s.mean_given ? "as given" : "Brouwer inverse of the osculating elements";
+    }
+    out.starts.push_back(ds);
     for (const ModelKind k : c.models) {
       report(truth_share + (1.0 - truth_share) * done / n_models, model_name(k));
       auto pred = predict(k, s, times);
-      if (!pred) return fail(pred, fmt::format("deputy '{}'", c.deputies[i].name));
+      if (!pred) return fail(pred, fmt::format("deputy '{}'", dep.name));
       Accumulator ax, ay, az, ar, arr;
       for (std::size_t j = 0; j < times.size(); ++j) {
         const Vec6& m = (*pred)[j];
@@ -370,8 +536,9 @@ Result<CompareReport> run_compare(const CompareCase& c, const ProgressFn& progre
         ar.add(range_of(m) - range_of(tr));
         arr.add(range_rate_of(m) - range_rate_of(tr));
       }
-      out.rows.push_back({c.deputies[i].name, std::string(model_name(k)), ax.stats(), ay.stats(), az.stats(),
-                          ar.stats(), arr.stats()});
+      const bool el = s.d_osc.has_value() && has_element_form(k);
+      out.rows.push_back({dep.name, std::string(model_name(k)), el ? ModelStart::elements : ModelStart::state,
+                          init_detail(k, s), ax.stats(), ay.stats(), az.stats(), ar.stats(), arr.stats()});
       ++done;
     }
   }

@@ -1,9 +1,19 @@
 #pragma once
 // Relative-motion model comparison against a numerical truth (`ffsim astro compare`, issue 3 item 7).
 // What it does: the chief and every deputy are propagated with the truth force model (astro/propagation,
-//   CVODE, one integrator per spacecraft); each relative model is started from the SAME truth initial
-//   condition converted to its native state, and its predictions are mapped back to the osculating LVLH
-//   relative state of the deputy, where they are compared with the truth at every output step.
+//   CVODE, one integrator per spacecraft); each relative model is started from the same initial condition
+//   in its native form, and its predictions are mapped back to the osculating LVLH relative state of the
+//   deputy, where they are compared with the truth at every output step.
+// Starts (issue 19 item 1), per deputy:
+//   elements — the deputy is given in mean or osculating elements: models with an element form start from
+//     the exact differential elements, differences of the elements (not of states): ga from δæ (osculating)
+//     through D(t0) (propagate_elements, [Alfriend2010] (7.61)–(7.64)); ga-mean from δǣ (7.66); vadali from
+//     x0 = Σ(t0) D(t0) δǣ, ss, ss-drag, ss-drag-ecc from x̄0 = Σ̄(t0) δǣ (the linear maps of the mean
+//     differential elements into each model's state); cw, ya, nonlinear, nonlinear-j2 from the state.
+//     Mean elements come from the case when it gives them, else from osculating ones by the Brouwer
+//     inverse (astro/elements/brouwer.hpp), and the report says which.
+//   state — every model from the truth's Cartesian initial state mapped to its native state (linear maps):
+//     this drops the second-order part of δa (~ρ²/a) and drifts along-track at (3/2)n·δa.
 // Native states (astro/relative/relative_model.hpp):
 //   cw, ya, nonlinear, nonlinear-j2, vadali, ga — the osculating LVLH state; the reference chief is the
 //     osculating chief (cw, ya, nonlinear) or its Brouwer-mean elements ([Alfriend2010] App. E) for vadali,
@@ -40,6 +50,14 @@ std::optional<ModelKind> model_from_name(std::string_view name);
 std::string_view model_name(ModelKind kind);
 std::span<const std::string_view> model_names();
 
+// Which initial condition the models with an element form start from (case key `init`).
+enum class ModelStart { elements, state };
+std::string_view start_name(ModelStart s);  // "elements", "state"
+
+// The convention of element-given initial states (case key `elements_are`).
+enum class ElementConvention { mean, osculating };
+std::string_view convention_name(ElementConvention c);  // "mean", "osculating"
+
 // How a spacecraft's initial state is given.
 enum class InitKind {
   osculating_elements,  // classical osculating elements at the epoch
@@ -56,6 +74,7 @@ struct SpacecraftCase {
   StateEci eci;                          // for eci
   double mass_kg = 100.0;
   std::optional<double> cd_area_over_mass_m2pkg;  // empty: the truth default
+  std::optional<ModelStart> start;                // deputies: empty = the case's
 };
 
 struct TruthCase {
@@ -75,12 +94,18 @@ struct CompareCase {
   SpacecraftCase chief;
   std::vector<SpacecraftCase> deputies;
   std::vector<ModelKind> models;
+  // Empty: elements for deputies given in elements, state otherwise. `elements` for a deputy given as a
+  // state is an error.
+  std::optional<ModelStart> start;
+  // Stated by the case: every element-given spacecraft must be given in this convention (check_case).
+  std::optional<ElementConvention> elements_are;
   double duration_s = 0.0;
   double output_step_s = 60.0;
 };
 
 // Checks the case (positive duration and step, e in [0, 1), a > 0, zonal degree, masses, at least one deputy
-// and one model, chief not relative). Error invalid_argument names the field.
+// and one model, chief not relative, an element start only for element-given deputies, elements in the
+// stated convention). Error invalid_argument names the field.
 Result<void> check_case(const CompareCase& c);
 
 struct ErrorStats {
@@ -89,15 +114,28 @@ struct ErrorStats {
   double final_value = 0.0;  // signed, model − truth at the last sample
 };
 
+// The start a deputy's models had: start_of(deputy); the per-model detail is in ModelReport::init.
+ModelStart start_of(const CompareCase& c, const SpacecraftCase& deputy);
+
 struct ModelReport {
   std::string deputy;
   std::string model;
+  ModelStart start = ModelStart::state;  // what this model started from
+  std::string init;  // "state", "δæ osc, D(t0)", "δǣ mean", "Σ D δǣ mean", "Σ̄ δǣ mean", "… (from osc)"
   ErrorStats radial_m, along_m, cross_m, range_m, range_rate_mps;
 };
 
+struct DeputyStart {
+  std::string deputy;
+  ModelStart start = ModelStart::state;
+  std::string given;      // "mean elements", "osculating elements", "eci state", "relative lvlh state"
+  std::string mean_from;  // elements start: "as given" or "Brouwer inverse of the osculating elements"
+};
+
 struct CompareReport {
-  std::vector<ModelReport> rows;  // deputy-major, in case order
-  int samples = 0;                // output times including t = 0
+  std::vector<ModelReport> rows;    // deputy-major, in case order
+  std::vector<DeputyStart> starts;  // one per deputy
+  int samples = 0;                  // output times including t = 0
   double duration_s = 0.0;
   double truth_range0_m = 0.0;  // initial range of the first deputy (context for the table)
 };

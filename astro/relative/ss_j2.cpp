@@ -45,6 +45,14 @@ SsCrossTrack ss_cross_track(const SsConstants& k, double di, double draan, const
   return out;
 }
 
+Vec3 ss_reference_forcing(const SsConstants& k, const EarthConstants& e, double th) {
+  const double f = -3.0 * k.n_radps * k.n_radps * e.j2() * e.radius_m * e.radius_m / k.r_ref_m;
+  const double si2 = std::sin(k.i_ref_rad) * std::sin(k.i_ref_rad), st = std::sin(th);
+  return {f * (0.5 - 1.5 * si2 * st * st - (1.0 + 3.0 * std::cos(2.0 * k.i_ref_rad)) / 8.0),  // (B.1)
+          f * si2 * st * std::cos(th),                                                        // (B.2)
+          0.0};
+}
+
 Mat6 ss_system_matrix(const SsConstants& k) {
   const double n = k.n_radps, nc = n * k.c;
   Mat6 a = Mat6::Zero();
@@ -60,6 +68,22 @@ Vec6 ss_drift_free(const Vec6& x0, const SsConstants& k, bool to_ref) {
   Vec6 x = x0;
   x(3) = x0(1) * k.n_radps * (1.0 - k.s) / (2.0 * k.c);              // (B.16)
   x(4) = -2.0 * x0(0) * k.n_radps * k.c + (to_ref ? k.p_mps : 0.0);  // (B.17)
+  return x;
+}
+
+ChiefReference ss_reference_from_mean(const ChiefReference& m) {
+  ChiefReference r = m;
+  const double j = m.earth.j2() * (m.earth.radius_m / m.a_m) * (m.earth.radius_m / m.a_m);
+  const double ci = std::cos(m.i_rad);
+  r.a_m = m.a_m * (1.0 + 0.75 * j * (1.0 - 3.0 * ci * ci));
+  return r;
+}
+
+Vec6 ss_start_from_mean_lvlh(const Vec6& x_mean, double da_m, const SsConstants& k) {
+  const double n = k.n_radps, c = k.c, c2 = c * c;
+  const double drift_c = -1.5 * n * da_m / (1.0 - 4.0 * c2 / (2.0 - c2));
+  Vec6 x = x_mean;
+  x(4) = drift_c - 2.0 * n * c * x_mean(0);
   return x;
 }
 

@@ -36,11 +36,31 @@ struct SsCrossTrack {
 };
 SsCrossTrack ss_cross_track(const SsConstants& k, double di_rad, double draan_rad,
                             const EarthConstants& earth);
+// J2 forcing of ONE spacecraft relative to the SS reference (B.1)–(B.2) at the reference's argument of
+// latitude θ = k t: [f_x, f_y, 0] in m/s² (cancels in the relative equations; a spacecraft started on the
+// reference needs ẏ0 = P of (B.17) to stay bounded, digest §5 check 10).
+Vec3 ss_reference_forcing(const SsConstants& k, const EarthConstants& earth, double theta_rad);
 // In-plane system matrix (relative) and the full 6×6 with the q = k cross-track oscillator.
 Mat6 ss_system_matrix(const SsConstants& k);
 // Drift-free relative ICs (B.16)–(B.17): ẋ0 = y0 n (1 − s)/(2c), ẏ0 = −2ncx0 (+P for a single spacecraft
 // w.r.t. the reference: relative_to_reference = true).
 Vec6 ss_drift_free(const Vec6& x_lvlh, const SsConstants& k, bool relative_to_reference = false);
+
+// SS's reference for a chief given by Brouwer-mean elements (ā, ī): the same elements with a_m = r̄, the
+// orbit-averaged radius r̄ = ā [1 + (3/4) J (1 − 3 cos² ī)], J = J2 (Re/ā)² ([Alfriend2010] (7.148a) averaged
+// over θ̄). r_ref in (B.4)–(B.7) is the radius of the reference circle, not a semimajor axis: with r_ref = r̄,
+// k (B.7) equals the mean argument-of-latitude rate θ̄̇ = n̄ [1 − (3/2) J (1 − 4 cos² ī)] (7.149) to first
+// order in J2; with r_ref = ā it is off by (9/8) n̄ J (1 − 3 cos² ī) (6.7e-7 rad/s at ā = 7100 km, ī = 70°),
+// and the relative in-plane and cross-track phases slip against the truth at that rate.
+ChiefReference ss_reference_from_mean(const ChiefReference& chief_mean);
+
+// SS start from Brouwer-mean differential elements (issue 19 item 1): x_mean = Σ̄ δǣ, the two-body LVLH image
+// of δǣ about the mean chief, gives the positions and ẋ0, ż0; ẏ0 follows SS's own in-plane kinematics,
+// ẏ0 = C − 2nc x0 with C = −(3/2) n δā / (1 − 4c²/(2 − c²)): a zero-mean radial ellipse has no drift
+// ((B.17), relative form) and the mean along-track rate is −(3/2) n δā, mean x = δā (two-body values).
+// The two-body ẏ0 = −2 n x0 − (3/2) n δā instead leaves 2n(c − 1)x0 and, with r_ref = r̄, an O(J2 x0) drift.
+// SS has no δi → along-track coupling: a J2-matched δā (7.140) is seen as a drift of −(3/2) n δā.
+Vec6 ss_start_from_mean_lvlh(const Vec6& x_mean, double da_m, const SsConstants& k);
 
 class SsJ2Model final : public RelativeModel {
  public:

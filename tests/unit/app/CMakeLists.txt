@@ -1,6 +1,6 @@
 # The ffsim command line without a network: the `astro compare` case-file parser, and the exit code of the
 # binary on a bad case file (STYLE §8: bad input → 2).
-ffsim_add_unit_test(app_astro_case_yaml_test SOURCES astro_case_yaml_test.cpp DEPS ffsim_cli)
+ffsim_add_unit_test(app_astro_case_yaml_test SOURCES astro_case_yaml_test.cpp DEPS ffsim_cli ffsim_validate)
 # How the console finds a run (runs/<id>/run.json: newest, by id or directory).
 ffsim_add_unit_test(app_run_discovery_test SOURCES run_discovery_test.cpp DEPS ffsim_cli)
 add_test(NAME app_astro_compare_bad_case_exit2

@@ -9,6 +9,9 @@
 #include <filesystem>
 #include <numbers>
 #include <string>
+#include <utility>
+
+#include "app/validate/astro_near_circular_case.hpp"
 
 namespace ffsim::cli {
 namespace {
@@ -136,6 +139,79 @@ TEST(AstroCaseYaml, ShippedCasesParse) {
     ++n;
   }
   EXPECT_GE(n, 3);
+}
+
+TEST(AstroCaseYaml, InitAndElementConvention) {
+  // Issue 19 item 1: `init` (case or deputy) and `elements_are`; `elements:` never guesses its convention.
+  const std::string el =
+      replace(kGood, "    relative_lvlh: {pos_m: [0, 1000, 0], vel_mps: [0.5, 0, 1.0]}",
+              "    mean_elements: {a_m: 7100.0e3, e: 0.001, i_deg: 70.01, raan_deg: 45.0}");
+  auto r = parse_compare_case(el, "case.yaml");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  EXPECT_FALSE(r->start.has_value());
+  EXPECT_EQ(astro::compare::start_of(*r, r->deputies[0]), astro::compare::ModelStart::elements);
+  r = parse_compare_case(replace(el, "duration_s: 6000", "duration_s: 6000\ninit: state"), "case.yaml");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  EXPECT_EQ(astro::compare::start_of(*r, r->deputies[0]), astro::compare::ModelStart::state);
+  r = parse_compare_case(replace(el, "  - name: d1", "  - name: d1\n    init: state"), "case.yaml");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  EXPECT_EQ(r->deputies[0].start, astro::compare::ModelStart::state);
+  r = parse_compare_case(replace(replace(el, "duration_s: 6000", "duration_s: 6000\nelements_are: mean"),
+                                 "    mean_elements: {a_m", "    elements: {a_m"),
+                         "case.yaml");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  EXPECT_EQ(r->deputies[0].init, InitKind::mean_elements);
+  EXPECT_EQ(r->elements_are, astro::compare::ElementConvention::mean);
+  expect_error(replace(el, "    mean_elements: {a_m", "    elements: {a_m"),
+               {"case.yaml:17:", "deputies[0].elements", "elements_are: mean|osculating"});
+  expect_error(replace(el, "duration_s: 6000", "duration_s: 6000\nelements_are: osculating"),
+               {"case.yaml:", "chief.mean_elements", "the case says elements_are: osculating"});
+  expect_error(replace(el, "duration_s: 6000", "duration_s: 6000\nelements_are: average"),
+               {"elements_are", "mean or osculating"});
+  expect_error(replace(kGood, "duration_s: 6000", "duration_s: 6000\ninit: elements"),
+               {"deputies[0]", "init = elements needs"});
+  expect_error(replace(kGood, "duration_s: 6000", "duration_s: 6000\ninit: both"),
+               {"init", "elements or state"});
+}
+
+TEST(AstroCaseYaml, NearCircularCaseIsTheValidateCase) {
+  // scenarios/cases/near-circular-800km-j2.yaml and `ffsim validate near-circular-j2` are one case: the
+  // yaml's elements are printed to 1e-12 deg and 1e-6 m (so 1e-10 rad, 1e-5 m bounds).
+  const char* src = std::getenv("FFSIM_SOURCE_DIR");
+  ASSERT_NE(src, nullptr);
+  const auto y = load_compare_case(std::string(src) + "/scenarios/cases/near-circular-800km-j2.yaml");
+  ASSERT_TRUE(y.has_value()) << y.error().message;
+  const auto v = validation::near_circular_case();
+  EXPECT_EQ(y->name, v.name);
+  EXPECT_EQ(y->start, v.start);
+  EXPECT_EQ(y->elements_are, v.elements_are);
+  EXPECT_EQ(y->models, v.models);
+  EXPECT_EQ(y->truth.zonal_degree, v.truth.zonal_degree);
+  EXPECT_EQ(y->truth.precise, v.truth.precise);
+  EXPECT_EQ(y->earth.mu_m3ps2, v.earth.mu_m3ps2);
+  EXPECT_EQ(y->earth.radius_m, v.earth.radius_m);
+  EXPECT_EQ(y->earth.j, v.earth.j);
+  EXPECT_EQ(y->duration_s, v.duration_s);
+  EXPECT_EQ(y->output_step_s, v.output_step_s);
+  ASSERT_EQ(y->deputies.size(), v.deputies.size());
+  auto same = [](const astro::compare::SpacecraftCase& a, const astro::compare::SpacecraftCase& b) {
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.init, b.init);
+    EXPECT_NEAR(a.elements.a_m, b.elements.a_m, 1e-5) << a.name;
+    EXPECT_NEAR(a.elements.e, b.elements.e, 1e-12) << a.name;
+    for (auto [p, q] : {std::pair{a.elements.i_rad, b.elements.i_rad},
+                        {a.elements.raan_rad, b.elements.raan_rad},
+                        {a.elements.argp_rad + a.elements.mean_anomaly_rad,
+                         b.elements.argp_rad + b.elements.mean_anomaly_rad}}) {
+      EXPECT_NEAR(std::remainder(p - q, 2 * std::numbers::pi), 0.0, 1e-10) << a.name;
+    }
+    if (a.elements.e > 0) {
+      EXPECT_NEAR(std::remainder(a.elements.argp_rad - b.elements.argp_rad, 2 * std::numbers::pi), 0.0, 1e-10)
+          << a.name;
+    }
+  };
+  same(y->chief, v.chief);
+  for (std::size_t i = 0; i < v.deputies.size(); ++i) same(y->deputies[i], v.deputies[i]);
 }
 
 TEST(AstroCaseYaml, MissingFileIsAnIoError) {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace ffsim::astro::compare {
 namespace {
@@ -60,6 +61,88 @@ TEST(Compare, RejectsBadCases) {
   c = two_body_pco();
   c.models.clear();
   EXPECT_FALSE(run_compare(c).has_value());
+}
+
+// [Alfriend2010] Ex 7.3/7.4 given as the book builds them (digest seed-001-book-ch6-8.md §2.5 [V]): mean
+// chief ā = 7100 km, ī = 70°, Ω̄ = 45°, θ̄ = 0; PCO ρ = 0.5 km, α = 0 (δi, J2-matched δā (7.140) = −0.983 m)
+// and α = 90° (δΩ, δā = 0); mean elements, J2-only truth, 15 chief orbits.
+CompareCase ex73_mean(std::optional<ModelStart> start) {
+  constexpr EarthConstants kEx73{
+      "ex73", 3.986004415e14, 6378137.0, {0, 0, 1.0826267e-3, 0, 0, 0, 0}, 7.292115e-5};
+  CompareCase c;
+  c.name = std::string("ex73-mean");
+  c.earth = kEx73;
+  c.truth.zonal_degree = 2;
+  c.chief.init = InitKind::mean_elements;
+  c.chief.elements = {7100e3, 0.0, 70 * kDeg, 45 * kDeg, 0.0, 0.0};
+  const double a = 7100e3, rho = 500.0, di = rho / a;
+  const double da = -3.5 * kEx73.j2() * std::pow(kEx73.radius_m / a, 2) * std::sin(140 * kDeg) * di * a;
+  SpacecraftCase d;
+  d.init = InitKind::mean_elements;
+  d.name = std::string("alpha0");
+  d.elements = {a + da, rho / (2 * a), 70 * kDeg + di, 45 * kDeg, 270 * kDeg, 90 * kDeg};  // δq2 = −ρ/2a
+  c.deputies.push_back(d);
+  d.name = std::string("alpha90");  // δq1 = −ρ/2a, δΩ = −ρ/(a sin i), δλ = ρ cos i/(a sin i)
+  const double dl = rho * std::cos(70 * kDeg) / (a * std::sin(70 * kDeg));
+  d.elements = {a,          rho / (2 * a),  70 * kDeg, 45 * kDeg - rho / (a * std::sin(70 * kDeg)),
+                180 * kDeg, dl - 180 * kDeg};
+  c.deputies.push_back(d);
+  c.models = {ModelKind::ss, ModelKind::ga};
+  c.start = start;
+  const double n = std::sqrt(kEx73.mu_m3ps2 / std::pow(a, 3));
+  c.duration_s = 15 * 2 * std::numbers::pi / n;
+  c.output_step_s = 120.0;
+  return c;
+}
+
+TEST(Compare, ElementStartRemovesTheSecondOrderDeltaADrift) {
+  // Issue 19 item 1. From the state, GA drifts along-track by the (5.64) two-body linearisation of the
+  // start: 9πρ²(2 + cos 2α)/(4a) per orbit, 11.2 m (α = 0) and 3.7 m (α = 90°) in 15 orbits (digest [V]);
+  // from δæ with D(t0) that drift is gone: below 2 m for both (the book's ~1 m/day GA accuracy, Sec. 7.3.2).
+  const auto el = run_compare(ex73_mean(std::nullopt));  // default: elements for element-given deputies
+  const auto st = run_compare(ex73_mean(ModelStart::state));
+  ASSERT_TRUE(el.has_value()) << el.error().message;
+  ASSERT_TRUE(st.has_value()) << st.error().message;
+  ASSERT_EQ(el->rows.size(), 4u);
+  EXPECT_EQ(el->rows[1].model, "ga");
+  EXPECT_EQ(el->rows[1].start, ModelStart::elements);
+  EXPECT_EQ(st->rows[1].start, ModelStart::state);
+  EXPECT_EQ(el->starts[0].mean_from, "as given");
+  EXPECT_NEAR(st->rows[1].along_m.final_value, 11.2, 1.0);
+  EXPECT_NEAR(st->rows[3].along_m.final_value, 3.7, 0.5);
+  EXPECT_LT(el->rows[1].along_m.max_abs, 2.0);
+  EXPECT_LT(el->rows[3].along_m.max_abs, 2.0);
+}
+
+TEST(Compare, SsHasNoInclinationDrift) {
+  // Issue 19 item 2: why SS is worse than CW on Ex 7.3. SS's in-plane equations do not depend on δi, so a
+  // J2-matched δi formation (δā = −0.983 m, (7.140): no drift in truth) is predicted to drift at
+  // −(3/2) n δā: +139 m in 15 orbits, which is SS's along-track error (±10 %: periodic and O(J2²) parts).
+  // Without δi (α = 90°, δΩ only) SS from the mean elements is within 5 m, and its radial and cross-track
+  // errors stay at metres (the r̄ reference radius, ss_reference_from_mean).
+  const auto r = run_compare(ex73_mean(std::nullopt));
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  const auto& ss0 = r->rows[0];
+  const auto& ss90 = r->rows[2];
+  ASSERT_EQ(ss0.model, "ss");
+  const double n = std::sqrt(3.986004415e14 / std::pow(7100e3, 3));
+  EXPECT_NEAR(ss0.along_m.final_value, -1.5 * n * -0.9828 * r->duration_s, 14.0);
+  EXPECT_LT(ss90.along_m.max_abs, 5.0);
+  EXPECT_LT(ss0.radial_m.max_abs, 2.0);
+  EXPECT_LT(ss90.cross_m.max_abs, 5.0);
+}
+
+TEST(Compare, ElementStartNeedsElements) {
+  auto c = two_body_pco();
+  c.start = ModelStart::elements;
+  const auto r = run_compare(c);
+  ASSERT_FALSE(r.has_value());
+  EXPECT_NE(r.error().message.find("init = elements"), std::string::npos);
+  auto m = ex73_mean(std::nullopt);
+  m.elements_are = ElementConvention::osculating;
+  const auto e = check_case(m);
+  ASSERT_FALSE(e.has_value());
+  EXPECT_NE(e.error().message.find("elements_are: osculating"), std::string::npos);
 }
 
 TEST(Compare, ModelNamesRoundTrip) {

@@ -1,10 +1,12 @@
 // Tests of astro/relative/ss_j2.hpp and ss_drag.hpp against [Reid2009] (digest seed-000-reid-drag.md §5
-// checks 5, 6, 8, 11, 12, 13, 30; D = derived by the digest author from the thesis equations).
+// checks 5, 6, 8, 10, 11, 12, 13, 30; D = derived by the digest author from the thesis equations).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "astro/relative/cw.hpp"
 #include "astro/relative/ss_drag.hpp"
@@ -110,6 +112,111 @@ TEST(SchweighartSedwick, PcoJ2Only24h) {
   Vec6 x0;
   x0 << 50, 0, 100, 0, 0, 0;
   EXPECT_NEAR(ss_drift_free(x0, k)(4), -0.115650, 5e-7);
+}
+
+TEST(SchweighartSedwick, ChiefOnTheReferenceStaysBoundedWithP) {
+  // Check 10 (D, digest §2.3): one spacecraft relative to the 300 km, 78° reference, (B.1)–(B.2) forcing,
+  // RK4 10 s as the digest. Started with ẏ0 = P (B.17 with the /k fix): over 3 days y in −3.47…+3.65 km and x
+  // in −2.03…+3.16 km (printed to 10 m: ±10 m). With ẏ0 = 0 it drifts ≈ 1.42e3 km in 1 day (3 digits: ±10
+  // km). A missing /k in P (P·k ≈ 6e-3 m/s here) leaves a drift of ≈ 3P·t, 1.4e3 km/day: caught by both.
+  const SsConstants k = ss_constants(kReid.radius_m + 300e3, 78 * kDeg, kReid);
+  const Mat6 a = ss_system_matrix(k);
+  auto rhs = [&](double t, const Vec6& x) {
+    Vec6 d = a * x;
+    d.segment<3>(3) += ss_reference_forcing(k, kReid, k.k_radps * t);
+    return d;
+  };
+  auto run = [&](double ydot0, double tend, double& xmin, double& xmax, double& ymin, double& ymax) {
+    Vec6 x = Vec6::Zero();
+    x(4) = ydot0;
+    xmin = ymin = 1e30;
+    xmax = ymax = -1e30;
+    const double h = 10.0;
+    for (double t = 0; t < tend - 1e-9; t += h) {
+      const Vec6 k1 = rhs(t, x), k2 = rhs(t + h / 2, x + h / 2 * k1), k3 = rhs(t + h / 2, x + h / 2 * k2),
+                 k4 = rhs(t + h, x + h * k3);
+      x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+      xmin = std::min(xmin, x(0)), xmax = std::max(xmax, x(0));
+      ymin = std::min(ymin, x(1)), ymax = std::max(ymax, x(1));
+    }
+    return x;
+  };
+  double xmin, xmax, ymin, ymax;
+  run(k.p_mps, 3 * 86400.0, xmin, xmax, ymin, ymax);
+  EXPECT_NEAR(ymin, -3.47e3, 10.0);
+  EXPECT_NEAR(ymax, 3.65e3, 10.0);
+  EXPECT_NEAR(xmin, -2.03e3, 10.0);
+  EXPECT_NEAR(xmax, 3.16e3, 10.0);
+  const Vec6 x1 = run(0.0, 86400.0, xmin, xmax, ymin, ymax);
+  EXPECT_NEAR(std::abs(x1(1)), 1.42e6, 1e4);
+}
+
+// y–z phase slip (deg) between the one-period windows starting at 0 and at t: y and z fitted with the
+// basis (cos n t, sin n t); the model is propagated sequentially on a 10 s grid.
+double yz_phase_slip_deg(const RelativeModel& m, const Vec6& x0, double n, double t) {
+  const double period = 2 * kPi / n, dt = 10.0;
+  auto phases = [&](double t0, const std::vector<std::pair<double, Vec6>>& traj) {
+    Eigen::Matrix2d aa = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d by = Eigen::Vector2d::Zero(), bz = Eigen::Vector2d::Zero();
+    for (const auto& [tk, x] : traj) {
+      if (tk < t0 - 1e-9 || tk >= t0 + period - 1e-9) continue;
+      const Eigen::Vector2d b(std::cos(n * tk), std::sin(n * tk));
+      aa += b * b.transpose();
+      by += b * x(1);
+      bz += b * x(2);
+    }
+    const Eigen::Vector2d cy = aa.ldlt().solve(by), cz = aa.ldlt().solve(bz);
+    return std::atan2(cy(1), cy(0)) - std::atan2(cz(1), cz(0));
+  };
+  std::vector<std::pair<double, Vec6>> traj{{0.0, x0}};
+  Vec6 x = x0;
+  for (double tk = dt; tk < t + period + dt; tk += dt) {
+    x = *m.propagate(x, tk - dt, tk);
+    traj.emplace_back(tk, x);
+  }
+  return std::remainder(phases(t, traj) - phases(0.0, traj), 2 * kPi) / kDeg;
+}
+
+TEST(SchweighartSedwick, PcoPhaseSlipAgainstTheChapter4Model) {
+  // Checks 12–13 (D), measured on the propagated PCO of check 11 (not from the formula): the y–z phase slip
+  // after 24 h is 3.33° for SS and 7.39° for the Ch. 4 model (printed to 0.01°; ±0.02° for the one-period
+  // fit, whose window is centred half a period after 0 and after 24 h alike), ratio ≈ 2.2 (±0.05) from the
+  // Ch. 4 cross-track frequency n√(1 + 3s) against SS's k.
+  const ChiefReference c = reid_chief(300);
+  const SsJ2Model ss(c);
+  const SsDragEccentricModel ch4(c, {});
+  const auto& k = ss.constants();
+  Vec6 x0;
+  x0 << 50, 0, 100, 0, -2 * k.n_radps * k.c * 50, 0;
+  const double slip_ss = yz_phase_slip_deg(ss, x0, k.n_radps, 86400.0);
+  const double slip_ch4 = yz_phase_slip_deg(ch4, x0, k.n_radps, 86400.0);
+  EXPECT_NEAR(std::abs(slip_ss), 3.33, 0.02);
+  EXPECT_NEAR(std::abs(slip_ch4), 7.39, 0.02);
+  EXPECT_NEAR(slip_ch4 / slip_ss, 2.2, 0.05);
+}
+
+TEST(SchweighartSedwick, ReferenceRadiusFromMeanElements) {
+  // ss_reference_from_mean: with r_ref = r̄ = ā[1 + ¾J(1 − 3cos² ī)], SS's k (B.7) is the Brouwer mean
+  // argument-of-latitude rate θ̄̇ = n̄[1 − (3/2)J(1 − 4cos² ī)] ([Alfriend2010] (7.149)) and its in-plane
+  // frequency n√(2 − c²) the mean anomalistic rate n̄[1 + ¾J(3cos² ī − 1)], both to first order in J2
+  // (residual O(J²) n̄, products of first-order coefficients up to 4.5: bound 20 J² n̄, 5e-5 of the J2
+  // terms). With r_ref = ā, k is off by (9/8) n̄ J (1 − 3cos² ī): 6.7e-7 rad/s at
+  // 7100 km, 70° (the Ex 7.3 cross-track slip of issue 19).
+  for (double i_deg : {20.0, 70.0, 98.6}) {
+    ChiefReference m;
+    m.a_m = 7100e3;
+    m.i_rad = i_deg * kDeg;
+    m.earth = kEgm96;
+    const double j = kEgm96.j2() * std::pow(kEgm96.radius_m / m.a_m, 2), ci2 = std::pow(std::cos(m.i_rad), 2);
+    const double n = m.mean_motion_radps();
+    const ChiefReference r = ss_reference_from_mean(m);
+    const SsConstants k = ss_constants(r.a_m, r.i_rad, r.earth);
+    EXPECT_NEAR(k.k_radps, n * (1 - 1.5 * j * (1 - 4 * ci2)), 20 * j * j * n) << i_deg;
+    EXPECT_NEAR(k.n_radps * std::sqrt(2 - k.c * k.c), n * (1 + 0.75 * j * (3 * ci2 - 1)), 20 * j * j * n)
+        << i_deg;
+    const SsConstants k_bad = ss_constants(m.a_m, m.i_rad, m.earth);
+    EXPECT_NEAR(k_bad.k_radps - k.k_radps, 9.0 / 8.0 * n * j * (1 - 3 * ci2), 20 * j * j * n) << i_deg;
+  }
 }
 
 TEST(SsDragCircular, EigenvaluesTecsas300km) {
