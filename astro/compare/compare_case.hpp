@@ -8,8 +8,9 @@
 //   elements — the deputy is given in mean or osculating elements: models with an element form start from
 //     the exact differential elements, differences of the elements (not of states): ga from δæ (osculating)
 //     through D(t0) (propagate_elements, [Alfriend2010] (7.61)–(7.64)); ga-mean from δǣ (7.66); vadali from
-//     x0 = Σ(t0) D(t0) δǣ, ss, ss-drag, ss-drag-ecc from x̄0 = Σ̄(t0) δǣ (the linear maps of the mean
-//     differential elements into each model's state); cw, ya, nonlinear, nonlinear-j2 from the state.
+//     x0 = Σ(t0) D(t0) δǣ, ss-drag-ecc from x̄0 = Σ̄(t0) δǣ (the linear maps of the mean differential
+//     elements into each model's state), ss and ss-drag from Σ̄(t0) δǣ with SS's own ẏ0
+//     (relative::ss_start_from_mean_lvlh); cw, ya, nonlinear, nonlinear-j2 from the state.
 //     Mean elements come from the case when it gives them, else from osculating ones by the Brouwer
 //     inverse (astro/elements/brouwer.hpp), and the report says which.
 //   state — every model from the truth's Cartesian initial state mapped to its native state (linear maps):
@@ -19,7 +20,8 @@
 //     osculating chief (cw, ya, nonlinear) or its Brouwer-mean elements ([Alfriend2010] App. E) for vadali,
 //     ga.
 //   ss, ss-drag, ss-drag-ecc, ga-mean — the LVLH state built from the Brouwer-mean elements of chief and
-//     deputy (two-body frame rate); outputs are mapped back through the chief's mean elements propagated with
+//     deputy (two-body frame rate; ga-mean: the J2 frame rate at the mean chief, GimAlfriendModel's own);
+//     SS's reference radius is r̄ (relative::ss_reference_from_mean), not ā; outputs are mapped back through the chief's mean elements propagated with
 //     the J2 secular rates (astro/elements/secular.hpp), mean → osculating for both spacecraft, then LVLH.
 // LVLH convention: astro/frames/lvlh.hpp with the chief's perturbing acceleration under the truth force model
 //   (ω_x ≠ 0), for the truth and for every model output. Positions, range and range-rate do not depend on it.

@@ -39,9 +39,11 @@ SsCrossTrack ss_cross_track(const SsConstants& k, double di, double draan, const
   SsCrossTrack out{};
   out.q_radps =
       k.n_radps * k.c - (cgsg_cot - sin2_g * std::cos(i1)) * (od1 - od2) - od1 * std::cos(i1);  // (B.14)
-  out.l_mps = sin_phi > 0
-                  ? -k.r_ref_m * (std::sin(i1) * std::sin(i2) * std::sin(draan) / sin_phi) * (od1 - od2)
-                  : 0.0;  // (B.15)
+  // (B.15) with ΔΩ0 = −draan: (B.9) ΔΩ0 = Δz0/(r sin i) at θ = 0 is Ω_chief − Ω_deputy for z along h (z0 =
+  // −r sin i δΩ there). With δΩ = Ω_deputy − Ω_chief, l = dρz/dt = r sin² i δΩ δΩ̇ / Φ0 > 0 when the planes
+  // part (issue 19: the printed sign made the cross-track amplitude shrink where the truth's grows).
+  out.l_mps =
+      sin_phi > 0 ? k.r_ref_m * (std::sin(i1) * std::sin(i2) * std::sin(draan) / sin_phi) * (od1 - od2) : 0.0;
   return out;
 }
 

@@ -30,7 +30,7 @@ struct SsConstants {
 };
 SsConstants ss_constants(double r_ref_m, double i_ref_rad, const EarthConstants& earth);
 // Cross-track frequency and secular amplitude (q, l) of a deputy displaced by (δi, δΩ) from the reference,
-// (B.10)–(B.15).
+// (B.10)–(B.15); δΩ = Ω_deputy − Ω_reference (the sign of (B.9)'s ΔΩ0 is the opposite, see the .cpp).
 struct SsCrossTrack {
   double q_radps, l_mps;
 };

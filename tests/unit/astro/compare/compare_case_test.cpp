@@ -65,7 +65,7 @@ TEST(Compare, RejectsBadCases) {
 
 // [Alfriend2010] Ex 7.3/7.4 given as the book builds them (digest seed-001-book-ch6-8.md §2.5 [V]): mean
 // chief ā = 7100 km, ī = 70°, Ω̄ = 45°, θ̄ = 0; PCO ρ = 0.5 km, α = 0 (δi, J2-matched δā (7.140) = −0.983 m)
-// and α = 90° (δΩ, δā = 0); mean elements, J2-only truth, 15 chief orbits.
+// and α = 90° (δΩ, δā = 0), plus α = 45°; mean elements, J2-only truth, 15 chief orbits.
 CompareCase ex73_mean(std::optional<ModelStart> start) {
   constexpr EarthConstants kEx73{
       "ex73", 3.986004415e14, 6378137.0, {0, 0, 1.0826267e-3, 0, 0, 0, 0}, 7.292115e-5};
@@ -87,6 +87,13 @@ CompareCase ex73_mean(std::optional<ModelStart> start) {
   d.elements = {a,          rho / (2 * a),  70 * kDeg, 45 * kDeg - rho / (a * std::sin(70 * kDeg)),
                 180 * kDeg, dl - 180 * kDeg};
   c.deputies.push_back(d);
+  // α = 45°: δi and δΩ both, so the planes' nodes part at δΩ̇ = (dΩ̇/di) δi and SS's l (B.15) is not 0.
+  const double s45 = std::sqrt(0.5), di45 = di * s45, dq = -rho / (2 * a) * s45, w45 = std::atan2(dq, dq);
+  const double da45 = -3.5 * kEx73.j2() * std::pow(kEx73.radius_m / a, 2) * std::sin(140 * kDeg) * di45 * a;
+  d.name = std::string("alpha45");
+  d.elements = {a + da45, rho / (2 * a), 70 * kDeg + di45, 45 * kDeg - rho * s45 / (a * std::sin(70 * kDeg)),
+                w45,      dl * s45 - w45};
+  c.deputies.push_back(d);
   c.models = {ModelKind::ss, ModelKind::ga};
   c.start = start;
   const double n = std::sqrt(kEx73.mu_m3ps2 / std::pow(a, 3));
@@ -103,7 +110,7 @@ TEST(Compare, ElementStartRemovesTheSecondOrderDeltaADrift) {
   const auto st = run_compare(ex73_mean(ModelStart::state));
   ASSERT_TRUE(el.has_value()) << el.error().message;
   ASSERT_TRUE(st.has_value()) << st.error().message;
-  ASSERT_EQ(el->rows.size(), 4u);
+  ASSERT_EQ(el->rows.size(), 6u);
   EXPECT_EQ(el->rows[1].model, "ga");
   EXPECT_EQ(el->rows[1].start, ModelStart::elements);
   EXPECT_EQ(st->rows[1].start, ModelStart::state);
@@ -130,6 +137,12 @@ TEST(Compare, SsHasNoInclinationDrift) {
   EXPECT_LT(ss90.along_m.max_abs, 5.0);
   EXPECT_LT(ss0.radial_m.max_abs, 2.0);
   EXPECT_LT(ss90.cross_m.max_abs, 5.0);
+  // SS's secular cross-track amplitude l (B.15): with δi and δΩ (α = 45°) the planes part and the truth's
+  // cross-track amplitude grows by l·t ≈ 27 m in 15 orbits; with (B.15)'s printed sign against our δΩ it
+  // shrank instead (≈ 55 m cross-track error). Now within 5 m.
+  const auto& ss45 = r->rows[4];
+  ASSERT_EQ(ss45.deputy, "alpha45");
+  EXPECT_LT(ss45.cross_m.max_abs, 5.0);
 }
 
 TEST(Compare, ElementStartNeedsElements) {
