@@ -1,9 +1,11 @@
 # [Alfriend2010] Sec. 7.5, Examples 7.3 and 7.4 (digest shared/research/seed-001-book-ch6-8.md AC7-7):
-# a 1 km projected circular orbit about a mean-circular chief (ā = 7100 km, ī = 70°, Ω = 45°) under J2,
+# a 0.5 km projected circular orbit about a mean-circular chief (ā = 7100 km, ī = 70°, Ω = 45°) under J2,
 # 15 chief orbits. The book gives the ECI initial states; its published result is the along-track error of
-# Vadali's linearised J2 model after 15 orbits: +11.34 m (Ex 7.3, deputy not J2-matched) and +3.29 m (Ex 7.4).
+# Vadali's linearised J2 model after 15 orbits: +11.34 m (Ex 7.3, α = 0: cross-track from δi, J2-matched
+# δā = −0.983 m (7.140)) and +3.29 m (Ex 7.4, α = 90°: from δΩ, δā = 0). Given as states, every model starts
+# from the state (init: state); SS's ≈ 150 m along-track on Ex 7.3 is its missing δi coupling (README).
 name: vadali-ex73-pco-j2
-title: "PCO ρ = 1 km at 7100 km, J2 truth, 15 orbits (book Ex 7.3/7.4)"
+title: "PCO ρ = 0.5 km at 7100 km, J2 truth, 15 orbits (book Ex 7.3/7.4)"
 source: "[Alfriend2010] Sec. 7.5 Ex 7.3, 7.4; digest seed-001-book-ch6-8.md AC7-7"
 epoch: "2000-01-01T12:00:00Z"
 constants:              # the examples' constants: μ = 398600.4415 km³/s², Re = 6378.137 km, J2 only

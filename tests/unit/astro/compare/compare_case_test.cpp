@@ -8,6 +8,9 @@
 #include <numbers>
 #include <optional>
 
+#include "astro/elements/brouwer.hpp"
+#include "astro/elements/orbital_elements.hpp"
+
 namespace ffsim::astro::compare {
 namespace {
 
@@ -143,6 +146,28 @@ TEST(Compare, SsHasNoInclinationDrift) {
   const auto& ss45 = r->rows[4];
   ASSERT_EQ(ss45.deputy, "alpha45");
   EXPECT_LT(ss45.cross_m.max_abs, 5.0);
+}
+
+TEST(Compare, OsculatingElementsReachTheMeanModelsThroughTheBrouwerInverse) {
+  // The same case given in osculating elements (App. E of the mean ones): GA still starts from the exact
+  // δæ, the mean models from δǣ by the Brouwer inverse, and the report says so; the GA result is the same
+  // to the inverse's round trip (well below the 2 m of the mean-element case).
+  auto c = ex73_mean(std::nullopt);
+  for (auto* sc : {&c.chief, &c.deputies[0], &c.deputies[1], &c.deputies[2]}) {
+    auto ns = elements::to_nonsingular(sc->elements);
+    ASSERT_TRUE(ns.has_value());
+    auto osc = elements::to_classical(elements::mean_to_osculating(*ns, c.earth));
+    ASSERT_TRUE(osc.has_value());
+    sc->elements = *osc;
+    sc->init = InitKind::osculating_elements;
+  }
+  const auto r = run_compare(c);
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  EXPECT_EQ(r->starts[0].mean_from, "Brouwer inverse of the osculating elements");
+  EXPECT_EQ(r->rows[0].init, "Σ̄δǣ+SS ẏ0 mean (from osc)");
+  EXPECT_EQ(r->rows[1].init, "δæ osc, D(t0)");
+  EXPECT_LT(r->rows[1].along_m.max_abs, 2.0);
+  EXPECT_LT(r->rows[3].along_m.max_abs, 2.0);
 }
 
 TEST(Compare, ElementStartNeedsElements) {
