@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -102,13 +103,32 @@ void read_pos_vel(MapReader& m, astro::Vec3& pos, astro::Vec3& vel) {
   vel = vec(v);
 }
 
-SpacecraftCase read_spacecraft(MapReader& s, bool deputy) {
+// `init: elements|state` (a case's default or one deputy's).
+std::optional<astro::compare::ModelStart> read_start(MapReader& m) {
+  std::string v;
+  if (!m.one_of("init", v, {"elements", "state"})) return std::nullopt;
+  return v == "elements" ? astro::compare::ModelStart::elements : astro::compare::ModelStart::state;
+}
+
+// elements_are: the convention of every `elements:` of the case, never guessed; when stated, a spacecraft
+// given in the other convention's key is an error.
+SpacecraftCase read_spacecraft(MapReader& s, bool deputy,
+                               std::optional<astro::compare::ElementConvention> elements_are) {
+  using astro::compare::ElementConvention;
   SpacecraftCase sc;
   s.string("name", sc.name);
   s.number("mass_kg", sc.mass_kg, Range::positive());
   double cda = 0.0;
   if (s.number("cd_area_over_mass_m2pkg", cda, Range::non_negative())) sc.cd_area_over_mass_m2pkg = cda;
-  std::vector<std::string> kinds = {"osculating_elements", "mean_elements", "eci"};
+  if (deputy) {
+    if (auto start = read_start(s)) sc.start = *start;
+  }
+  const auto check_convention = [&](const std::string& key, ElementConvention given) {
+    if (elements_are && *elements_are != given)
+      s.error(key,
+              fmt::format("the case says elements_are: {}", astro::compare::convention_name(*elements_are)));
+  };
+  std::vector<std::string> kinds = {"elements", "osculating_elements", "mean_elements", "eci"};
   if (deputy) kinds.push_back("relative_lvlh");
   int given = 0;
   for (const auto& k : kinds) given += s.has(k) ? 1 : 0;
@@ -117,12 +137,25 @@ SpacecraftCase read_spacecraft(MapReader& s, bool deputy) {
     s.diagnostics().error(s.mark(), s.path(), "missing required field: the initial state (" + choices + ")");
   if (given > 1)
     s.diagnostics().error(s.mark(), s.path(), "give exactly one initial state (" + choices + ")");
+  if (s.has("elements")) {
+    if (!elements_are) {
+      s.error("elements",
+              "say which elements these are: elements_are: mean|osculating (or use mean_elements or "
+              "osculating_elements)");
+    }
+    sc.init =
+        elements_are == ElementConvention::mean ? InitKind::mean_elements : InitKind::osculating_elements;
+    auto m = s.child("elements");
+    sc.elements = read_elements(m);
+  }
   if (s.has("osculating_elements")) {
+    check_convention("osculating_elements", ElementConvention::osculating);
     sc.init = InitKind::osculating_elements;
     auto m = s.child("osculating_elements");
     sc.elements = read_elements(m);
   }
   if (s.has("mean_elements")) {
+    check_convention("mean_elements", ElementConvention::mean);
     sc.init = InitKind::mean_elements;
     auto m = s.child("mean_elements");
     sc.elements = read_elements(m);
@@ -165,9 +198,15 @@ CompareCase read_case(Diagnostics& diag, const YAML::Node& root) {
   }
   c.earth = read_constants(top);
   read_truth(top, c);
+  if (auto start = read_start(top)) c.start = *start;
+  std::string convention;
+  if (top.one_of("elements_are", convention, {"mean", "osculating"})) {
+    c.elements_are = convention == "mean" ? astro::compare::ElementConvention::mean
+                                          : astro::compare::ElementConvention::osculating;
+  }
   if (top.has("chief")) {
     auto m = top.child("chief");
-    c.chief = read_spacecraft(m, false);
+    c.chief = read_spacecraft(m, false, c.elements_are);
   } else {
     top.missing("chief");
   }
@@ -179,7 +218,7 @@ CompareCase read_case(Diagnostics& diag, const YAML::Node& root) {
   } else {
     for (std::size_t i = 0; i < deps.size(); ++i) {
       MapReader m(diag, deps[i], fmt::format("deputies[{}]", i), deps.Mark());
-      auto d = read_spacecraft(m, true);
+      auto d = read_spacecraft(m, true, c.elements_are);
       if (d.name.empty()) d.name = fmt::format("deputy-{}", i + 1);
       c.deputies.push_back(std::move(d));
     }
