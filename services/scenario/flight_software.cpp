@@ -48,6 +48,7 @@ Result<FlightSoftwareConfig> flight_software_part(const Scenario& s, std::uint32
   c.nav = s.nav;
   c.control = s.control;
   c.member_timeout_s = s.lockstep.member_timeout_s;
+  c.ready_timeout_s = s.lockstep.ready_timeout_s;
   c.recorder_max_steps = s.recorder.max_steps;
   return c;
 }
@@ -123,6 +124,7 @@ std::string to_yaml(const FlightSoftwareConfig& c) {
   e << YAML::Key << "control" << YAML::Value;
   detail::emit_control(e, c.control);
   kv(e, "member_timeout_s", c.member_timeout_s);
+  kv(e, "ready_timeout_s", c.ready_timeout_s);
   kvi(e, "recorder_max_steps", c.recorder_max_steps);
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
@@ -214,6 +216,7 @@ Result<FlightSoftwareConfig> from_yaml(const std::string& yaml_text, const std::
   detail::read_nav(top, "nav", c.nav);
   detail::read_control(top, "control", c.control);
   top.number("member_timeout_s", c.member_timeout_s, Range::positive());
+  top.number("ready_timeout_s", c.ready_timeout_s, Range::positive());
   top.uinteger("recorder_max_steps", c.recorder_max_steps, 1, UINT64_MAX);
   top.finish();
   if (!diag.ok()) return make_error(ErrorCode::parse_error, diag.text());

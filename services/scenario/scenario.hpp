@@ -270,6 +270,7 @@ struct FlightSoftwareConfig {
   Nav nav;
   Control control;
   double member_timeout_s = 10.0;
+  double ready_timeout_s = 30.0;  // lockstep.ready_timeout_s: the Ready handshake's bound
   std::uint64_t recorder_max_steps = 3600;
 };
 

@@ -10,4 +10,5 @@ ffsim_add_library(ffsim_nav
     ${CMAKE_CURRENT_SOURCE_DIR}/absolute_filter.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/relative_navigator.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/formation_navigator.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/relative_estimator.cpp
   DEPS ffsim_astro)

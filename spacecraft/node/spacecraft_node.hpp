@@ -1,11 +1,14 @@
 #pragma once
-// ffsim-spacecraft's DDS shell (DESIGN §4): read → convert → FlightCore::step → convert → write, once per
-// step.
-//   topics read:    ffsim/sim/sensors (partition sc/<id>), ffsim/formation/nav (peers, only from the
-//                   participant that announced that sc_id), ffsim/ground/chief, ffsim/ground/guidance,
-//                   ffsim/sim/step_status
-//   topics written: ffsim/formation/nav (with the step's range links), ffsim/tm/housekeeping,
-//                   ffsim/tm/maneuver, ffsim/sim/actuation (last: it ends our step), ffsim/sim/ready
+// ffsim-spacecraft's DDS shell (DESIGN §4): read → convert (spacecraft/wire) → FlightCore::step → convert →
+// write, once per step.
+//   topics read:    ffsim/sim/sensors (partition sc/<id>, from the world only), ffsim/formation/nav (the
+//                   peers' partitions sc/<peer>, or sc/chief with one filter per deputy; only from the
+//                   participant that announced that sc_id), ffsim/ground/chief, ffsim/ground/guidance (own),
+//                   ffsim/ground/command (sc/<id>), ffsim/ground/watermark (for the playback)
+//   topics written: ffsim/formation/nav (sc/<id>, with the step's range links; sc/chief while the chief with
+//                   one filter per deputy), ffsim/tm/housekeeping, ffsim/tm/maneuver, ffsim/tm/ack (sc/<id>),
+//                   ffsim/tm/playback/{housekeeping,nav,maneuver}, ffsim/sim/actuation (last: it ends our
+//                   step), ffsim/sim/ready
 #include <atomic>
 #include <cstdint>
 #include <functional>

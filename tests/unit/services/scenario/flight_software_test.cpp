@@ -41,6 +41,20 @@ TEST(FlightSoftwarePart, OwnPartOnly) {
   EXPECT_FALSE(flight_software_part(s, 9).has_value());
 }
 
+// The spacecraft bounds its Ready handshake by lockstep.ready_timeout_s, as the world and the ground do.
+TEST(FlightSoftwarePart, CarriesTheReadyTimeout) {
+  const char* d = std::getenv("FFSIM_SOURCE_DIR");
+  const auto s = load_scenario(std::string(d != nullptr ? d : ".") + "/scenarios/demo.yaml",
+                               {"lockstep.ready_timeout_s=7.5"});
+  ASSERT_TRUE(s.has_value()) << s.error().message;
+  const auto c = flight_software_part(*s, 2);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(c->ready_timeout_s, 7.5);
+  const auto back = from_yaml(to_yaml(*c), "fsw_2.yaml");
+  ASSERT_TRUE(back.has_value()) << back.error().message;
+  EXPECT_EQ(back->ready_timeout_s, 7.5);
+}
+
 TEST(FlightSoftwarePart, YamlRoundTripIsExact) {
   const Scenario s = demo();
   const auto c = flight_software_part(s, 2);

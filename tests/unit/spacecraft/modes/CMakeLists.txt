@@ -1,0 +1,1 @@
+ffsim_add_unit_test(mode_machine_test SOURCES mode_machine_test.cpp DEPS ffsim_modes)

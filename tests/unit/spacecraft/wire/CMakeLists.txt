@@ -1,0 +1,1 @@
+ffsim_add_unit_test(spacecraft_wire_test SOURCES wire_test.cpp DEPS ffsim_spacecraft_wire)
