@@ -15,3 +15,6 @@ ffsim_add_unit_test(nav_relative_navigator_test
 ffsim_add_unit_test(nav_formation_navigator_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/formation_navigator_test.cpp
   DEPS ffsim_nav)
+ffsim_add_unit_test(nav_relative_estimator_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/relative_estimator_test.cpp
+  DEPS ffsim_nav)
