@@ -2,9 +2,8 @@
 // Brouwer-theory first-order mean ↔ osculating transformation (J2 only) in the nonsingular elements
 // {a, θ, i, q1, q2, Ω}.
 // Source: [Alfriend2010] Sec. 3.4 and 7.3: e_osc = ē − J2 R_e² (e^(lp) + e^(sp1) + e^(sp2)) (7.120)–(7.123),
-// all
-//   terms evaluated at the mean elements, with the long-periodic, first and second short-periodic parts of
-//   Appendix E, Eqs. (E.1)–(E.21), auxiliaries (E.24)–(E.27); transcription as verified in digest seed-001
+//   all terms evaluated at the mean elements, with the long-periodic, first and second short-periodic parts
+//   of Appendix E, Eqs. (E.1)–(E.21), auxiliaries (E.24)–(E.27); transcription as verified in digest seed-001
 //   Appendix A. Osculating → mean: the first-order inverse is the same map with J2 → −J2 (Ex 3.2); the
 //   accurate inverse iterates ē ← ē − (osc(ē) − e_target) to a fixed point (Sec. 3.4.1, digest AC-09).
 // Critical inclination: Θ = 1/(1 − 5cos²i) (E.24) is regularised as in the book (L4180, digest AC-11):

@@ -7,9 +7,8 @@
 //   [cos θ, sin θ, 0], v = √(μ/p) [−(sin θ + q2), cos θ + q1, 0] — (2.40)–(2.41) regrouped, no ω or f needed.
 // Frame/units: ECI; m, m/s, rad.
 // Validity: elliptic orbits (0 ≤ e < 1, a > 0; Result error otherwise). Classical ω and M are undefined for e
-// = 0
-//   (ω := 0 there, M measured from the node) and Ω for i = 0 (Ω := 0, node along x̂); the nonsingular set is
-//   regular at e = 0 but still singular at i = 0.
+//   = 0 (ω := 0 there, M measured from the node) and Ω for i = 0 (Ω := 0, node along x̂); the nonsingular set
+//   is regular at e = 0 but still singular at i = 0.
 #include "astro/types.hpp"
 #include "base/result.hpp"
 

@@ -1,12 +1,10 @@
 #pragma once
 // Atmospheric density models for drag, and the height above the reference ellipsoid they are evaluated at.
 // (a) Static exponential model, ρ = ρ0 exp[−(h_ellp − h0)/H]: [Reid2009] App. C (C.1), Table C-1 (=
-// [Vallado2013]
-//     Table 8-4, "CIRA-72"), 0–1000+ km, with the thesis's typo corrected: the 50–60 km band has h0 = 50 km
-//     (printed "20"; digest seed-000 §2.10 / errata).
+//     [Vallado2013] Table 8-4, "CIRA-72"), 0–1000+ km, with the thesis's typo corrected: the 50–60 km band
+//     has h0 = 50 km (printed "20"; digest seed-000 §2.10 / errata).
 // (b) Harris–Priester: [MontenbruckGill2000] Sec. 3.5.2, Eqs. (3.99)–(3.104), Table 3.8 (min/max density for
-// mean
-//     solar activity, 100–1000 km), diurnal bulge apex lagging the Sun by 30° in right ascension,
+//     mean solar activity, 100–1000 km), diurnal bulge apex lagging the Sun by 30° in right ascension,
 //     ρ = ρ_m(h) + [ρ_M(h) − ρ_m(h)] cos^n(ψ/2), exponential interpolation between table heights; n = 2 for
 //     low-inclination, 6 for polar orbits (configurable). Returns 0 above 1000 km (as M&G); below 100 km the
 //     first band's scale height is extrapolated.

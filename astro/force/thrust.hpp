@@ -1,9 +1,8 @@
 #pragma once
 // Impulsive and finite thrust.
 // Source: impulse = instantaneous Δv (the book's impulsive use of the GVE, [Alfriend2010] Sec. 2.5.4); mass
-// by the
-//   rocket equation m⁺ = m⁻ exp(−|Δv|/(I_sp g0)); finite thrust: constant force or acceleration held over
-//   [t_start, t_end), mass flow ṁ = −|F|/(I_sp g0) (DESIGN §5).
+//   by the rocket equation m⁺ = m⁻ exp(−|Δv|/(I_sp g0)); finite thrust: constant force or acceleration held
+//   over [t_start, t_end), mass flow ṁ = −|F|/(I_sp g0) (DESIGN §5).
 // Frame/units: ECI, or the spacecraft's OWN LVLH (astro/frames/lvlh.hpp built on its current state: x radial,
 //   y along-track, z orbit normal), re-resolved continuously during a finite burn; N, kg, m/s, m/s², s.
 // Validity: no pointing or magnitude errors here (those are applied by the caller, which knows the seeds).

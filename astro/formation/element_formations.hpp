@@ -1,14 +1,12 @@
 #pragma once
 // Formation design in differential mean nonsingular elements, and the J2 drift conditions.
 // Sources: [Alfriend2010] Sec. 6.4 PCO in differential elements (6.68)–(6.74) (Hill's first-order solution,
-// near-
-//   circular chief); Sec. 8.1 no along-track drift under J2 (8.15) (= (8.12) dimensional; (8.48) as printed
-//   has a spurious 2 in (3η0+4)/(2η0⁵), errata table seed-001-book-ch6-8.md §6), mean-circular form (7.140);
-//   no nodal drift ("J2-invariant", Schaub–Alfriend) (8.14), no perigee drift (8.13); δη exact as
+//   near-circular chief); Sec. 8.1 no along-track drift under J2 (8.15) (= (8.12) dimensional; (8.48) as
+//   printed has a spurious 2 in (3η0+4)/(2η0⁵), errata table seed-001-book-ch6-8.md §6), mean-circular form
+//   (7.140); no nodal drift ("J2-invariant", Schaub–Alfriend) (8.14), no perigee drift (8.13); δη exact as
 //   √(1−(e0+δe)²) − η0 (8.52), which is what the book's own examples use.
 // Elements: δ of {a, λ, i, q1, q2, Ω}, λ = ω + M the mean argument of latitude, q1 = e cos ω, q2 = e sin ω
-// (book 2.4
-//   (2.43)); all mean (orbit-averaged, Brouwer) elements; m and rad. η = √(1 − e²).
+//   (book 2.4 (2.43)); all mean (orbit-averaged, Brouwer) elements; m and rad. η = √(1 − e²).
 // Valid: first order in the differences; δΩ ∝ 1/sin i0 is singular for equatorial chiefs (error returned);
 //   (8.13) is singular at the critical inclination 63.435° (error returned).
 #include "astro/constants.hpp"

@@ -1,8 +1,7 @@
 #pragma once
 // ECI ↔ ECEF by a rotation about the pole through the Earth angle θ(t) = GMST(epoch) + ω_e t.
 // Source: DESIGN §3 (ECI = EME2000 without precession/nutation over a run; ω_e = 7.2921150e-5 rad/s), GMST
-// from
-//   astro/time/epoch.hpp (IAU-82). r_ecef = R3(θ) r_eci, v_ecef = R3(θ) v_eci − ω_e ẑ × r_ecef
+//   from astro/time/epoch.hpp (IAU-82). r_ecef = R3(θ) r_eci, v_ecef = R3(θ) v_eci − ω_e ẑ × r_ecef
 //   ([Vallado2013] Sec. 3.7, with polar motion, precession and nutation omitted).
 // Frame/units: ECI and ECEF Cartesian, m, m/s; angles rad; t in s past the scenario epoch.
 // Validity: an Earth-fixed frame good to ~1e-4 rad over a run (no polar motion, no nutation in the Earth

@@ -11,8 +11,8 @@
 //     (L2178).
 // Frame/units: inputs ECI (EME2000) m, m/s, m/s²; relative state [x y z ẋ ẏ ż] in LVLH, m and m/s.
 // Validity: any non-degenerate chief (|r| > 0, |h| > 0). Without chief_accel_eci the frame rotates in the
-// orbit
-//   plane only (ω_x = 0): exact for two-body (and for any central force), an O(J2) error in ẏ, ż otherwise.
+//   orbit plane only (ω_x = 0): exact for two-body (and for any central force), an O(J2) error in ẏ, ż
+//   otherwise.
 #include "astro/types.hpp"
 
 namespace ffsim::astro::frames {

@@ -5,21 +5,18 @@
 //   CVODE User Guide v6.4. Dynamics: ṙ = v, v̇ = a_force(t, r, v, m) + a_thrust, ṁ = −|F|/(I_sp g0)
 //   (astro/force/force_model.hpp, astro/force/thrust.hpp).
 // Impulses and the start/end of thrust arcs are discontinuities: the integrator stops exactly there (tstop)
-// and is
-//   re-initialised (CVodeReInit), so no step straddles one (DESIGN §4: impulse at t_k⁺, thrust over [t_k,
-//   t_k+1)).
+//   and is re-initialised (CVodeReInit), so no step straddles one (DESIGN §4: impulse at t_k⁺, thrust over
+//   [t_k, t_k+1)).
 // Formulation: Encke by default (see Formulation). Measured with CVODE 6.4 Adams, 1 day, 7000 km, i = 50°
 //   (tests/unit/astro/propagation/propagator_test.cpp): Cowell cannot reach 1 mm/day in double — its order
 //   stalls at 5–7 and the two-body error is 5.6 m at rtol 1e-12, 6 mm with the precise preset — while Encke's
 //   is set by atol alone (two-body: exact up to the Kepler reference, 4e-7 m).
 // Presets (why these numbers):
 //   `default_preset`: rtol 1e-11, atol 1e-5 m / 1e-8 m/s / 1e-6 kg. J2–J6 over one day: 2–20 cm vs a
-//   converged
-//     reference (≈ 2900 steps); rtol 1e-10 / 1e-4 m would give ≈ 1 m, with no margin on the world's 1 m
-//     budget.
+//     converged reference (≈ 2900 steps); rtol 1e-10 / 1e-4 m would give ≈ 1 m, with no margin on the world's
+//     1 m budget.
 //   `precise`: rtol 1e-13, atol 1e-8 m / 1e-11 m/s / 1e-9 kg. J2–J6 over one day: ≈ 3e-5 m (≈ 4700 steps);
-//   two-body
-//     ≤ 1e-6 m vs Kepler. For validation runs.
+//     two-body ≤ 1e-6 m vs Kepler. For validation runs.
 // Frame/units: ECI (EME2000 w/o precession), m, m/s, kg, s past the scenario epoch.
 // Validity: forward in time only (advance_to(t) with t ≥ current time).
 #include <memory>
@@ -38,9 +35,9 @@ enum class Method { adams, bdf };
 
 // What CVODE integrates. cowell: [r v m] directly. encke: the deviation [δr δv m] from an osculating Kepler
 // orbit (astro/elements/kepler_arc.hpp) rectified every `rectify_orbits` periods and at every impulse or
-// thrust boundary
-// ([Battin1999] Sec. 10.2, Encke's method): the central term no longer limits accuracy, so the absolute
-// tolerances bound the local error directly. Encke needs central gravity; without it cowell is used.
+// thrust boundary ([Battin1999] Sec. 10.2, Encke's method): the central term no longer limits accuracy, so
+// the absolute tolerances bound the local error directly. Encke needs central gravity; without it cowell is
+// used.
 enum class Formulation { cowell, encke };
 
 struct Tolerances {

@@ -10,13 +10,11 @@
 //   elements propagated with the J2 + drag secular rates (4.38) (Ω̇, ω̇, Ṁ with (Re/a)² as the thesis writes
 //   them), s (4.46), s̃ (4.49).
 // Parameters: dimensionless ballistic terms 1/β = ρ (C_D A/m) r_ref (2.47) (r_ref → a in Ch. 4), held
-// constant over
-//   a prediction (the thesis re-evaluates ρ per spacecraft; callers refresh the model as the density
-//   changes).
+//   constant over a prediction (the thesis re-evaluates ρ per spacecraft; callers refresh the model as the
+//   density changes).
 // Frame: LVLH of the mean reference; state [x y z ẋ ẏ ż] in m, m/s; native state mean.
 // Valid: |ρ| ≪ r, e ≲ 5e-3 for the small-e model, 1/β ≪ 1; the circular model assumes equal β and density for
-// both
-//   spacecraft (no differential-drag forcing; use the small-e model with e = 0 for β_D ≠ β_C). The
+//   both spacecraft (no differential-drag forcing; use the small-e model with e = 0 for β_D ≠ β_C). The
 //   cross-track J2 forcing 2lq cos(qt + φ) of SS is included in the circular model's propagate() (not in
 //   stm()). The Ch. 4 z stiffness (3c² − 2) gives a cross-track frequency n√(1 + 3s) instead of SS's k
 //   (digest §2.9 note).

@@ -10,12 +10,10 @@
 //   recovered from (z0, ż0) at the chief's argument of latitude θ0 = k (t0 − epoch) + θ_epoch (the same at θ0
 //   = 0).
 // Frame: LVLH about the SS reference (x radial, y along-track, z normal); state [x y z ẋ ẏ ż] in m, m/s;
-// native
-//   state mean (the SS reference is a mean circular orbit, not the osculating chief).
+//   native state mean (the SS reference is a mean circular orbit, not the osculating chief).
 // Valid: near-circular chief, |ρ| ≪ r, J2 only; the cross-track solution is not linear in the state (q, l
-// depend
-//   on the direction of (δi, δΩ)), so stm() returns the in-plane SS block and the l = 0, q = k cross-track
-//   oscillator; propagate() uses the full q, l.
+//   depend on the direction of (δi, δΩ)), so stm() returns the in-plane SS block and the l = 0, q = k
+//   cross-track oscillator; propagate() uses the full q, l.
 #include <string_view>
 
 #include "astro/relative/relative_model.hpp"

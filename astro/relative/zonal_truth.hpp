@@ -3,16 +3,14 @@
 // element-driven Gim–Alfriend check against it. Shared by tests/unit/astro/relative/j2_models_test.cpp and
 // `ffsim validate ch7-ga` (app/validate/astro_book_cases.cpp), so both compute the same numbers.
 // Source: [Alfriend2010] Sec. 7.3.2 "Numerical evaluation", stages (i)–(iv): chief and deputy integrated in
-// ECI
-//   with a zonal (J2–J5) field (astro/force/gravity.hpp), differenced in the chief's LVLH frame with the
+//   ECI with a zonal (J2–J5) field (astro/force/gravity.hpp), differenced in the chief's LVLH frame with the
 //   frame rate from the chief's zonal acceleration ((4.96)–(4.99), astro/frames/lvlh.hpp), then mapped to the
 //   curvilinear state of Fig. 7.1: x = r1 − r0 (difference of radii), y = r0·φ (arc along the chief's circle
 //   in its orbit plane, φ = atan2(y, r0 + x)), z = r0·ψ (arc normal to it, ψ = asin(z/r1)), and their time
 //   derivatives in the chief's LVLH frame.
 // Integration: fixed-step RK4 on the joint 12-state (chief and deputy errors correlated, so they cancel in
-// the
-//   difference), equal steps of at most max_step_s between calls (default 2 s ≈ 3900 per orbit at a = 8500
-//   km: halving it changes the 1-day relative state of the Tables 7.1–7.2 case by < 1 mm).
+//   the difference), equal steps of at most max_step_s between calls (default 2 s ≈ 3900 per orbit at a =
+//   8500 km: halving it changes the 1-day relative state of the Tables 7.1–7.2 case by < 1 mm).
 // Units: m, m/s, s (seconds past the truth's epoch, t = 0 at construction). Valid: outside the Earth; zonal
 //   terms only, no drag.
 #include "astro/constants.hpp"

@@ -1,15 +1,13 @@
 #pragma once
 // UTC epochs, Julian dates and Greenwich mean sidereal time.
 // Source: Julian date from the proleptic Gregorian calendar (days-from-civil, [Vallado2013] Alg. 14 gives the
-// same
-//   numbers for 1900–2100); GMST: IAU-1982 expression of Aoki et al. (1982), [Vallado2013] Eq. (3-45):
+//   same numbers for 1900–2100); GMST: IAU-1982 expression of Aoki et al. (1982), [Vallado2013] Eq. (3-45):
 //   GMST = 67310.54841 s + (876600 h + 8640184.812866 s) T + 0.093104 s T² − 6.2e-6 s T³,
 //   T = (JD_UT1 − 2451545.0)/36525.
 // Frame/units: an Epoch is a UTC instant; durations are SI seconds; angles in rad.
 // Validity: UT1 is taken equal to UTC (|UT1 − UTC| < 0.9 s, i.e. < 3.8e-3 deg of Earth angle); leap seconds
-// are
-//   not modelled inside a run: "seconds past the epoch" is a uniform scale (DESIGN §3) and conversions back
-//   to a calendar treat every day as 86400 s. Years 1900–2100 (the GMST series is fitted to that span).
+//   are not modelled inside a run: "seconds past the epoch" is a uniform scale (DESIGN §3) and conversions
+//   back to a calendar treat every day as 86400 s. Years 1900–2100 (the GMST series is fitted to that span).
 #include <cstdint>
 #include <string>
 #include <string_view>

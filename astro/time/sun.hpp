@@ -7,8 +7,7 @@
 //   r = 1.000140612 − 0.016708617 cos M − 0.000139589 cos 2M  [AU],  ε = 23.439291° − 0.0130042 T,
 //   r_sun = r [cos λ, cos ε sin λ, sin ε sin λ].
 // Frame: equator and equinox of date, used as ECI (DESIGN §3: ECI without precession over a run; the of-date
-// vs
-//   EME2000 offset grows 0.014°/yr, immaterial for the drag bulge and eclipse use it serves). Units: m.
+//   vs EME2000 offset grows 0.014°/yr, immaterial for the drag bulge and eclipse use it serves). Units: m.
 // Validity: 1950–2050, accuracy about 0.01° in direction (the Almanac's figure); distance ~1e-4 AU.
 #include "astro/time/epoch.hpp"
 #include "astro/types.hpp"

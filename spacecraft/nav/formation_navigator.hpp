@@ -5,8 +5,7 @@
 //        b_a for each ranging instrument a, ids ascending (the chief's included)]     (n = 7 D + 1)
 // in the chief's LVLH (m, m/s; biases m). Its own block and bias are what it publishes (NavState).
 // Why a joint state (DESIGN §4): with one filter per deputy (RelativeNavigator), a deputy's range bias and
-// the
-//   scale of its relative orbit are nearly the same observable (range to the chief = |ρ| + b, and a PCO
+//   the scale of its relative orbit are nearly the same observable (range to the chief = |ρ| + b, and a PCO
 //   scaled by (1 + s) is again a PCO: its range differs from |ρ| + sρ only by the 12 % ellipticity), so the
 //   line of sight stays as uncertain as the GNSS average (measured: bias 4–16 mm off after one orbit); and
 //   the links between deputies cannot be fused from the partners' published estimates, which are correlated

@@ -1,9 +1,8 @@
 #pragma once
 // Selectable prediction models of the relative filter, built from astro's RelativeModel (DESIGN §5).
 // Source: HCW — [Alfriend2010] Sec. 5.1, STM (5.16) (astro/relative/cw.hpp); SS-J2 — Schweighart–Sedwick as
-// in
-//   [Reid2009] (astro/relative/ss_j2.hpp); nonlinear J2 — [Alfriend2010] Sec. 4.7, both spacecraft integrated
-//   in ECI with (4.93) and differenced in the chief's LVLH (astro/relative/nonlinear.hpp).
+//   in [Reid2009] (astro/relative/ss_j2.hpp); nonlinear J2 — [Alfriend2010] Sec. 4.7, both spacecraft
+//   integrated in ECI with (4.93) and differenced in the chief's LVLH (astro/relative/nonlinear.hpp).
 // The chief reference comes from the chief's published absolute estimate at its epoch t_s (osculating
 //   elements; CW uses n = √(μ/a³), SS its a and i as the reference radius and inclination — an approximation
 //   of the mean reference these models are written for, adequate over one filter step). The EKF propagates

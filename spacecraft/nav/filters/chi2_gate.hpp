@@ -3,8 +3,7 @@
 // Source: normalised innovation squared NIS = νᵀ S⁻¹ ν, χ²-distributed with m = dim(y) degrees of freedom for
 //   a consistent filter; accept NIS ≤ χ²_m(p) — [BarShalom2001] Sec. 5.4.2 (validation gate) and 5.4.3 (NIS).
 // Quantile: computed here by inverting the regularised lower incomplete gamma function P(m/2, x/2) (series
-// for
-//   x < a + 1, Lentz continued fraction otherwise: [Press2007] Sec. 6.2), bisection to 1e-13 relative.
+//   for x < a + 1, Lentz continued fraction otherwise: [Press2007] Sec. 6.2), bisection to 1e-13 relative.
 //   Accuracy is that of P (≈ 1e-14 with lgamma), far better than Wilson–Hilferty (several % at m = 1, p =
 //   0.999), so the gate's false-rejection rate really is 1 − p. Tested against closed forms (m = 2: −2 ln(1 −
 //   p); m = 1 at p = erf(3/√2): 9) and the tabulated quantiles of [Abramowitz1964] Table 26.8.

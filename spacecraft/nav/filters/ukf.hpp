@@ -6,14 +6,12 @@
 //   α = 1, β = 2, κ = 3 − N (issue 5 item 1). Step 4 redraws the sigma points from x̂⁻, P⁻ (the book prints
 //   ŷ⁻: errata table, shared/research/seed-001-book-ch1-5.md §9, line 1540).
 // Square root: Cholesky of the symmetrised P (the book's note L1512 on spurious imaginary parts of √P); if
-// that
-//   fails, a diagonal jitter ε·max(diag P)·I is added, ε = jitter_rel × 10^j, j = 0 … max_jitter_tries − 1
-//   (counted in jitter_events()).
+//   that fails, a diagonal jitter ε·max(diag P)·I is added, ε = jitter_rel × 10^j,
+//   j = 0 … max_jitter_tries − 1 (counted in jitter_events()).
 // Covariance update: Table 3.1 gives P = P⁻ − K P_yy Kᵀ (3.80). We write the identical quantity in Joseph
-// form
-//   (issue 5: Joseph-form updates everywhere) via the statistical linearisation of h about the sigma points
-//   ([Lefebvre2002], weighted statistical linear regression): H̃ = P_xyᵀ P⁻⁻¹ and the regression residual
-//   R̃ = R + Σ Wc (𝒴 − ŷ − H̃(𝒳 − x̂⁻))(·)ᵀ, so P_yy = H̃ P⁻ H̃ᵀ + R̃ and
+//   form (issue 5: Joseph-form updates everywhere) via the statistical linearisation of h about the sigma
+//   points ([Lefebvre2002], weighted statistical linear regression): H̃ = P_xyᵀ P⁻⁻¹ and the regression
+//   residual R̃ = R + Σ Wc (𝒴 − ŷ − H̃(𝒳 − x̂⁻))(·)ᵀ, so P_yy = H̃ P⁻ H̃ᵀ + R̃ and
 //   P⁺ = (I − K H̃) P⁻ (I − K H̃)ᵀ + K R̃ Kᵀ = P⁻ − K P_yy Kᵀ exactly (a sum of PSD terms when Wc ≥ 0). For a
 //   linear h, H̃ = H and R̃ = R to rounding, hence AC-34.
 // Gating: NIS = νᵀ P_yy⁻¹ ν, Chi2Gate as in the EKF; non-finite y or R rejected before any arithmetic.

@@ -2,11 +2,10 @@
 // GNSS measurement models: the absolute position(/velocity) fix, and the differenced fix of a deputy and its
 // chief rotated into the chief's LVLH (the relative filter's GNSS observable).
 // Source: absolute: y = [r; v]_ECI + v, H = I (or [I 0] position only) — [Alfriend2010] (3.53)–(3.55) with
-// the
-//   fix as the observable. Differenced: Δr = r_fix,own − r_fix,chief at the same epoch; in the chief's LVLH
-//   ρ = C Δr and ρ̇ = C Δv − ω × ρ ([Alfriend2010] (4.96)–(4.99) via astro/frames/lvlh.hpp, C and ω from the
-//   chief's *estimated* absolute state). Any error common to both receivers (the Gauss–Markov common error of
-//   issue 5 item 2) cancels exactly in Δr; the independent white parts add: Σ = Σ_own + Σ_chief, and
+//   the fix as the observable. Differenced: Δr = r_fix,own − r_fix,chief at the same epoch; in the chief's
+//   LVLH ρ = C Δr and ρ̇ = C Δv − ω × ρ ([Alfriend2010] (4.96)–(4.99) via astro/frames/lvlh.hpp, C and ω from
+//   the chief's *estimated* absolute state). Any error common to both receivers (the Gauss–Markov common
+//   error of issue 5 item 2) cancels exactly in Δr; the independent white parts add: Σ = Σ_own + Σ_chief, and
 //   R = J diag(Σ_p, Σ_v) Jᵀ with J = [[C, 0], [−[ω×]C, C]] (position-only: R = C Σ_p Cᵀ). h(x) = x[0:3] (or
 //   x[0:6]), H = [I 0]: the differenced fix observes the relative state directly.
 // Frame/units: ECI m, m/s in; LVLH (x radial, y along-track, z normal) m, m/s out.

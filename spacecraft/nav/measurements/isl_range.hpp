@@ -9,8 +9,7 @@
 // Partner j ≠ chief (issue 5 item 1): x_j is j's own relative estimate, its covariance P_j added to R through
 //   the partials w.r.t. j's state: R = R_0 + J_j P_j J_jᵀ, J_j = ∂[R; Ṙ]/∂x_j at (x_j, own prior estimate).
 // Units: m, m/s. Validity: R > min_range_m (astro's range_and_rate), else predict() returns NaN and the
-// filter
-//   rejects the measurement (model_invalid).
+//   filter rejects the measurement (model_invalid).
 #include <cstdint>
 #include <limits>
 

@@ -29,8 +29,7 @@ constexpr EarthConstants kEx73{
 
 TEST(VadaliJ2, GravityGradientMatchesFiniteDifferences) {
   // AC7-6: (7.147) equals the central-difference Jacobian of the J2 acceleration in LVLH (1 m steps:
-  // truncation
-  // ~(1/r)² ≈ 2e-14, round-off ~1e-9 of Υ) to 1e-5 relative, and is traceless.
+  // truncation ~(1/r)² ≈ 2e-14, round-off ~1e-9 of Υ) to 1e-5 relative, and is traceless.
   for (auto [i, th] : {std::pair{70 * kDeg, 0.3}, {50 * kDeg, 2.0}, {98 * kDeg, 4.0}}) {
     const double r = 7100e3;
     const Vec3 xh(std::cos(th), std::sin(th) * std::cos(i), std::sin(th) * std::sin(i));
