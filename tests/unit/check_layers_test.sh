@@ -28,5 +28,9 @@ plant vendor ground/policy/slots.hpp '#include <fastdds/dds/core/Entity.hpp>' \
 plant generated spacecraft/core/flight_core.hpp '#include "tm.h"' "pure core spacecraft/core includes DDS header tm.h"
 plant bus services/world/core/world_core.hpp '#include "services/bus/endpoint.hpp"' \
   "pure core services/world/core includes DDS header services/bus/endpoint.hpp"
-[ $fail -eq 0 ] && echo "check_layers: clean tree passes, 4 planted violations caught"
+# DESIGN §2 shows the table; it must be the check's own.
+if ! diff <("$check" --table) <(sed -n '/^| layer | uses directly/,/^$/p' "$src/DESIGN.md" | sed '/^$/d') >"$tmp/table.diff"; then
+  echo "DESIGN.md §2's layer table differs from scripts/check_layers --table:"; cat "$tmp/table.diff"; fail=1
+fi
+[ $fail -eq 0 ] && echo "check_layers: clean tree passes, 4 planted violations caught, DESIGN §2 table current"
 exit $fail
