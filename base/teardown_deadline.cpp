@@ -1,6 +1,7 @@
 #include "base/teardown_deadline.hpp"
 
 #include <condition_variable>
+#include <cstdlib>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -71,6 +72,14 @@ TeardownOutcome run_with_teardown_deadline(const std::function<int(TeardownDeadl
   worker.join();
   if (state->error) std::rethrow_exception(state->error);
   return {state->result, false};
+}
+
+int exit_code_after_teardown(const TeardownOutcome& outcome) {
+  if (outcome.overran) {
+    spdlog::shutdown();
+    std::_Exit(outcome.exit_code);
+  }
+  return outcome.exit_code;
 }
 
 }  // namespace ffsim

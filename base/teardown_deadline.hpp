@@ -36,4 +36,8 @@ struct TeardownOutcome {
 TeardownOutcome run_with_teardown_deadline(const std::function<int(TeardownDeadline&)>& node,
                                            std::chrono::milliseconds limit);
 
+// For main(), after run_with_teardown_deadline: the code to return; or, when the teardown overran, the process
+// leaves here on the calling (main) thread with std::_Exit(code): a DDS thread is stuck, so no destructors.
+int exit_code_after_teardown(const TeardownOutcome& outcome);
+
 }  // namespace ffsim

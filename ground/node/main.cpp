@@ -1,5 +1,4 @@
 // ffsim-ground: the ground segment of one run (DESIGN §1, §6). Started by `ffsim run`.
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -59,9 +58,5 @@ int main(int argc, char** argv) {
         }
       },
       ffsim::kTeardownLimit);
-  if (outcome.overran) {
-    spdlog::shutdown();
-    std::_Exit(outcome.exit_code);  // a DDS thread is stuck: no destructors
-  }
-  return outcome.exit_code;
+  return ffsim::exit_code_after_teardown(outcome);
 }

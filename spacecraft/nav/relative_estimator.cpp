@@ -1,6 +1,7 @@
 #include "spacecraft/nav/relative_estimator.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "astro/frames/lvlh.hpp"
 #include "spacecraft/nav/formation_navigator.hpp"
@@ -30,12 +31,36 @@ bool chief_changed(const RelativeStepInputs& in) {
   return in.previous_chief_id != 0 && in.previous_chief_id != in.chief_id;
 }
 
+// What both estimators do alike over their filter F: after the peers' step, propagate to t_k and fuse the own
+// links (once the filter runs), and the read-outs.
+template <class F>
+class FilterEstimator : public RelativeEstimator {
+ public:
+  void apply_own_impulse(const astro::Vec3& dv_lvlh_mps) override { f_.apply_own_impulse(dv_lvlh_mps); }
+  bool initialized() const override { return f_.initialized(); }
+  RelVec state() const override { return f_.state(); }
+  RelMat covariance() const override { return f_.covariance(); }
+  RelativeNavDiagnostics diagnostics() const override { return f_.diagnostics(); }
+
+ protected:
+  template <class... Args>
+  explicit FilterEstimator(Args&&... args) : f_(std::forward<Args>(args)...) {}
+  Result<RelativeStepResult> finish_step(const RelativeStepInputs& in, bool running, RelativeStepResult out) {
+    if (running) {
+      if (auto r = f_.propagate_to(in.t_s); !r) return tl::unexpected(r.error());
+      f_.fuse_own(in.t_s, in.own_ranges);
+    }
+    return out;
+  }
+  F f_;
+};
+
 // One filter per deputy (RelativeNavigator); the chief runs none.
-class DeputyEstimator final : public RelativeEstimator {
+class DeputyEstimator final : public FilterEstimator<RelativeNavigator> {
  public:
   DeputyEstimator(const RelativeNavConfig& cfg, std::uint32_t self_id, std::uint32_t chief_id,
                   bool partner_links)
-      : self_id_(self_id), partner_links_(partner_links), f_(cfg, chief_id) {}
+      : FilterEstimator(cfg, chief_id), self_id_(self_id), partner_links_(partner_links) {}
 
   Result<RelativeStepResult> step(const RelativeStepInputs& in) override {
     RelativeStepResult out;
@@ -65,17 +90,8 @@ class DeputyEstimator final : public RelativeEstimator {
       out.max_nis = f_.fuse_peer_step(step_in).max_nis;
       if (f_.initialized() && chief->abs_valid) out.rel_at_chief_t = f_.rel_state_lvlh();
     }
-    if (f_.initialized()) {
-      if (auto r = f_.propagate_to(in.t_s); !r) return tl::unexpected(r.error());
-      f_.fuse_own(in.t_s, in.own_ranges);
-    }
-    return out;
+    return finish_step(in, f_.initialized(), out);
   }
-  void apply_own_impulse(const astro::Vec3& dv_lvlh_mps) override { f_.apply_own_impulse(dv_lvlh_mps); }
-  bool initialized() const override { return f_.initialized(); }
-  RelVec state() const override { return f_.state(); }
-  RelMat covariance() const override { return f_.covariance(); }
-  RelativeNavDiagnostics diagnostics() const override { return f_.diagnostics(); }
 
  private:
   // A higher-epoch ChiefAssignment in force from this step E (issue 5 item 3): re-reference without a cold
@@ -108,15 +124,14 @@ class DeputyEstimator final : public RelativeEstimator {
 
   std::uint32_t self_id_;
   bool partner_links_;
-  RelativeNavigator f_;
 };
 
 // The joint filter of the whole formation (FormationNavigator). The chief runs it too (its own data as the
 // chief's), so that a chief change is a linear map of one state for everyone.
-class JointEstimator final : public RelativeEstimator {
+class JointEstimator final : public FilterEstimator<FormationNavigator> {
  public:
   JointEstimator(const RelativeNavConfig& cfg, std::uint32_t self_id, std::uint32_t chief_id)
-      : self_id_(self_id), f_(cfg, self_id, chief_id) {}
+      : FilterEstimator(cfg, self_id, chief_id), self_id_(self_id) {}
 
   Result<RelativeStepResult> step(const RelativeStepInputs& in) override {
     RelativeStepResult out;
@@ -137,17 +152,8 @@ class JointEstimator final : public RelativeEstimator {
       out.max_nis = f_.fuse_peer_step(step_in).max_nis;
       if (f_.initialized() && chief != nullptr && chief->abs_valid) out.rel_at_chief_t = f_.rel_state_lvlh();
     }
-    if (f_.started()) {
-      if (auto r = f_.propagate_to(in.t_s); !r) return tl::unexpected(r.error());
-      f_.fuse_own(in.t_s, in.own_ranges);
-    }
-    return out;
+    return finish_step(in, f_.started(), out);
   }
-  void apply_own_impulse(const astro::Vec3& dv_lvlh_mps) override { f_.apply_own_impulse(dv_lvlh_mps); }
-  bool initialized() const override { return f_.initialized(); }
-  RelVec state() const override { return f_.state(); }
-  RelMat covariance() const override { return f_.covariance(); }
-  RelativeNavDiagnostics diagnostics() const override { return f_.diagnostics(); }
 
  private:
   // The chief change (FormationNavigator::rereference) at t_(E−1): the new chief's absolute estimate (its
@@ -174,7 +180,6 @@ class JointEstimator final : public RelativeEstimator {
   }
 
   std::uint32_t self_id_;
-  FormationNavigator f_;
 };
 
 }  // namespace

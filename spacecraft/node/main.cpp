@@ -5,7 +5,6 @@
 // independent participants, exactly as with K processes.
 
 #include <algorithm>
-#include <cstdlib>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -113,9 +112,5 @@ int main(int argc, char** argv) {
         return *std::max_element(codes.begin(), codes.end(), [](int a, int b) { return rank(a) < rank(b); });
       },
       ffsim::kTeardownLimit);
-  if (outcome.overran) {
-    spdlog::shutdown();
-    std::_Exit(outcome.exit_code);  // a DDS thread is stuck: no destructors
-  }
-  return outcome.exit_code;
+  return ffsim::exit_code_after_teardown(outcome);
 }

@@ -1,7 +1,5 @@
 // ffsim-world: the plant and the clock of one run (DESIGN §1, §4). Started by `ffsim run`.
 
-#include <cstdlib>
-
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
@@ -56,9 +54,5 @@ int main(int argc, char** argv) {
         }
       },
       ffsim::kTeardownLimit);
-  if (outcome.overran) {
-    spdlog::shutdown();
-    std::_Exit(outcome.exit_code);  // a DDS thread is stuck: no destructors
-  }
-  return outcome.exit_code;
+  return ffsim::exit_code_after_teardown(outcome);
 }

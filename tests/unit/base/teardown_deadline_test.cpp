@@ -47,11 +47,9 @@ ChildExit run_child(F body, Clock::duration bound) {
   return out;
 }
 
-// The main() of a node process: _Exit with the armed code when the teardown overran.
+// The main() of a node process, as the three node mains have it.
 int node_main(const std::function<int(ffsim::TeardownDeadline&)>& node, std::chrono::milliseconds limit) {
-  const auto out = ffsim::run_with_teardown_deadline(node, limit);
-  if (out.overran) std::_Exit(out.exit_code);
-  return out.exit_code;
+  return ffsim::exit_code_after_teardown(ffsim::run_with_teardown_deadline(node, limit));
 }
 
 TEST(TeardownDeadline, OverrunExitsWithTheArmedCodeWithinTheDeadline) {
