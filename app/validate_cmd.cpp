@@ -1,5 +1,6 @@
-// `ffsim validate [NAME|all] [--json] [--list]`: published results reproduced, printed as "published vs
-// ffsim" tables (DESIGN §7). Cases come from services/validate (self-registering). Exit 1 if any row is out
+// `ffsim validate [NAME|all] [--json] [--list]`: published results reproduced, printed as "reference vs
+// ffsim" tables (DESIGN §7); each row says where its reference comes from (printed / figure / recomputed)
+// and why its tolerance is what it is. Cases come from services/validate (self-registering). Exit 1 if any row is out
 // of tolerance, 2 for an unknown case name.
 #include <fmt/core.h>
 #include <fmt/ranges.h>
@@ -70,8 +71,8 @@ int run_validate(const ValidateOptions& o) {
     }
     if (!o.json) {
       fmt::print("== {}: {}\n", c->name, c->title);
-      fmt::print("{:<{}} {:<{}} {:>15} {:>15} {:>12} {:<4}  {}\n", "quantity", wq, "unit", wu, "published",
-                 "ffsim", "tolerance", "pass", "source");
+      fmt::print("{:<{}} {:<{}} {:>15} {:>15} {:>12} {:<4} {:<10}  {}\n", "quantity", wq, "unit", wu,
+                 "reference", "ffsim", "tolerance", "pass", "from", "source");
     }
     for (const auto& r : result) {
       const bool pass = r.pass();
@@ -83,15 +84,19 @@ int run_validate(const ValidateOptions& o) {
         j["quantity"] = r.quantity;
         j["unit"] = r.unit;
         j["source"] = r.source;
+        j["provenance"] = validation::provenance_name(r.provenance);
         j["published"] = r.published;
         j["ffsim"] = r.computed;
         j["tolerance"] = r.tolerance;
         j["relative"] = r.relative;
+        j["tolerance_basis"] = r.basis;
         j["pass"] = pass;
         std::cout << j.dump() << '\n';
       } else {
-        fmt::print("{:<{}} {:<{}} {:>15.8g} {:>15.8g} {:>12} {:<4}  {}\n", r.quantity, wq, r.unit, wu,
-                   r.published, r.computed, tolerance_text(r), pass ? "yes" : "NO", r.source);
+        fmt::print("{:<{}} {:<{}} {:>15.8g} {:>15.8g} {:>12} {:<4} {:<10}  {}\n", r.quantity, wq, r.unit, wu,
+                   r.published, r.computed, tolerance_text(r), pass ? "yes" : "NO",
+                   validation::provenance_name(r.provenance), r.source);
+        if (!r.basis.empty()) fmt::print("{:<{}}   tolerance: {}\n", "", wq, r.basis);
       }
     }
     if (result.empty()) ++case_failed;  // a case that produces nothing is broken

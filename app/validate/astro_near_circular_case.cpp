@@ -41,11 +41,19 @@ compare::SpacecraftCase deputy(const std::string& name, double alpha_rad,
 }
 
 Row abs_row(std::string quantity, std::string unit, std::string source, double computed, double tol) {
-  return Row{std::move(quantity), std::move(unit), std::move(source), 0.0, computed, tol, false};
+  return Row{std::move(quantity),
+             std::move(unit),
+             std::move(source),
+             0.0,
+             computed,
+             tol,
+             false,
+             Provenance::requirement,
+             "the issue 19 item 3 acceptance bound (ours, not from a source)"};
 }
 
 std::vector<Row> near_circular() {
-  const std::string src = "recomputed: ffsim astro compare (CVODE J2 truth), issue 19 item 3 bound";
+  const std::string src = "issue 19 item 3; ffsim astro compare (CVODE J2 truth)";
   const auto c = near_circular_case();
   const auto r = compare::run_compare(c);
   const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -10,17 +10,30 @@
 
 namespace ffsim::validation {
 
+// Where a row's reference value comes from (issue 15 item 4).
+enum class Provenance {
+  unspecified,  // a row that does not say fails
+  printed,      // printed in the source: `source` names the page, equation, table or example
+  figure,       // read off a plot: the tolerance is (at least) the reading uncertainty
+  recomputed,   // an independent computation, named in `source`
+  requirement,  // not a published value: an acceptance bound of ours (named), reference 0 = a perfect model
+};
+std::string_view provenance_name(Provenance p);
+
 struct Row {
   std::string quantity;  // what is compared, e.g. "Δv per year, phase 0°"
   std::string unit;      // e.g. "m/s/yr"
-  std::string source;    // e.g. "[Alfriend2010] Sec. 10.5, digest AC10-12"
-  double published = 0;
+  std::string source;    // e.g. "[Alfriend2010] Sec. 10.5.3 text by Fig. 10.19"
+  double published = 0;  // the reference value (printed, read off a figure or recomputed: `provenance`)
   double computed = 0;
   double tolerance = 0;  // allowed |computed − published|, relative to |published| when `relative`
   bool relative = true;
+  Provenance provenance = Provenance::unspecified;
+  std::string basis;  // why this tolerance: the source's precision (+ the model difference, said)
   bool pass() const {
     const double err = std::abs(computed - published);
-    return std::isfinite(computed) && err <= (relative ? tolerance * std::abs(published) : tolerance);
+    return provenance != Provenance::unspecified && std::isfinite(computed) &&
+           err <= (relative ? tolerance * std::abs(published) : tolerance);
   }
 };
 
