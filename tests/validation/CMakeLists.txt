@@ -11,3 +11,6 @@ ffsim_add_dds_test(fuel_balancing_test SOURCES fuel_balancing_test.cpp DEPS nloh
   LABEL validation TIMEOUT 900)
 add_dependencies(fuel_balancing_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)
 set_tests_properties(fuel_balancing_test PROPERTIES RESOURCE_LOCK ffsim_full_speed_runs)
+# Every scenarios/cases/*.yaml against the result its README row claims (tolerances in the test).
+ffsim_add_gtest(shipped_cases_test SOURCES shipped_cases_test.cpp DEPS ffsim_cli ffsim_validate LABEL validation
+  TIMEOUT 300)

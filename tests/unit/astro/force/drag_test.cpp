@@ -98,11 +98,22 @@ TEST(Drag, Ac36OpposesRelativeVelocityWithHalfBstarRhoV2) {
 }
 
 TEST(Drag, ReidTable212TecsasAt300km) {
-  // seed-000 §2.12 (derived): TECSAS at 300 km, i = 78°: a_drag = ½ρ(C_D A/m)(r n σ̂)² = 2.0493e-5 m/s², with
-  // the table's n = 1.15687366e-3 rad/s and σ̂ = 0.986572 (atmosphere-relative speed factor); 5 digits → 1e-4.
-  const double r = kReidRe + 300e3, n = 1.15687366e-3, sigma = 0.986572;
-  const double v_rel = r * n * sigma;
-  EXPECT_NEAR(0.5 * exponential_density_kgpm3(300e3) * 0.029177 * v_rel * v_rel / 2.0493e-5, 1.0, 1e-4);
+  // Digest seed-000 §2.12 table (the digest's evaluation of the thesis's (2.8) and Table 3-1, printed to 5
+  // digits), TECSAS at 300 km, i = 78°: a_drag = ½ρ(C_D A/m)(r n σ̂)² = 2.0493e-5 m/s² with n = 1.15687366e-3
+  // rad/s, c = 0.999677644, ω̂e = ωe/n = 0.063033 and σ̂ = c − ω̂e cos i = 0.986572 (the in-track component of
+  // the atmosphere-relative speed over r n). drag_accel is called at the ascending node (there the height above
+  // the ellipsoid is the spherical 300 km) with the inertial speed r n c along the track: the table keeps only
+  // σ̂ of v_rel/(r n), dropping the cross-track wind ς̂ = ω̂e sin i (thesis (2.70)), so |a| = table·(σ̂² +
+  // ς̂²)/σ̂² and its in-track component = table·√(σ̂² + ς̂²)/σ̂. 5 digits → 1e-4 relative.
+  const double r = kReidRe + 300e3, n = 1.15687366e-3, c = 0.999677644, i = 78.0 * std::numbers::pi / 180.0;
+  const double sigma = 0.986572, varsigma = 0.063033 * std::sin(i), table = 2.0493e-5;
+  const Vec3 pos(r, 0.0, 0.0);
+  const Vec3 along(0.0, std::cos(i), std::sin(i));  // flight direction at the ascending node (Ω = 0)
+  const double rho = exponential_density_kgpm3(geodetic_height(pos, kReidRe).height_m);
+  const Vec3 a = drag_accel(pos, r * n * c * along, rho, 2.3 * 2.22 / 175.0, 7.2921150e-5);
+  const double k = sigma * sigma + varsigma * varsigma;
+  EXPECT_NEAR(a.norm() / (table * k / (sigma * sigma)), 1.0, 1e-4);
+  EXPECT_NEAR(-a.dot(along) / (table * std::sqrt(k) / sigma), 1.0, 1e-4);
 }
 
 TEST(ForceModel, ComposesTerms) {

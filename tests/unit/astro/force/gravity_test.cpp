@@ -1,5 +1,5 @@
 // Tests of astro/force/gravity.hpp: AC-06 of digest seed-001 (J2 acceleration = −∇V by finite differences),
-// the book's (4.93) form, and J3…J6 against their potential.
+// the book's (4.93) form, J3…J6 against their potential, and J2…J6 against the published EGM96 coefficients.
 #include "astro/force/gravity.hpp"
 
 #include <gtest/gtest.h>
@@ -63,6 +63,63 @@ TEST(Gravity, HigherZonalsAreSmall) {
       (zonal_accel(r, kEgm96, 6) - zonal_accel(r, kEgm96, 2)).norm() / zonal_accel(r, kEgm96, 2).norm();
   EXPECT_GT(ratio, 1e-4);
   EXPECT_LT(ratio, 1e-2);
+}
+
+// EGM96 fully normalised zonal coefficients C̄n0 as published by NGA/NASA (Lemoine et al. 1998, NASA/TP-1998-
+// 206861; the egm96 coefficient file "EGM96" degree n, order 0), printed to 12 significant digits.
+constexpr double kEgm96Cbar[7] = {
+    0, 0, -4.84165371736e-4, 9.57161207093e-7, 5.39965866638e-7, 6.86702913736e-8, -1.49953927978e-7};
+
+double legendre(int n, double u) {  // P_n(u), n = 2..6, written out (not the library's recursion)
+  const double u2 = u * u;
+  switch (n) {
+    case 2:
+      return (3 * u2 - 1) / 2;
+    case 3:
+      return (5 * u2 - 3) * u / 2;
+    case 4:
+      return ((35 * u2 - 30) * u2 + 3) / 8;
+    case 5:
+      return ((63 * u2 - 70) * u2 + 15) * u / 8;
+    case 6:
+      return (((231 * u2 - 315) * u2 + 105) * u2 - 5) / 16;
+    default:
+      return 0;
+  }
+}
+
+TEST(Gravity, ZonalsAreThePublishedEgm96Values) {
+  // J_n = −√(2n+1)·C̄n0 (unnormalised from fully normalised, order 0). 12 printed digits → 5e-12 relative,
+  // taken as 1e-11.
+  for (int n = 2; n <= 6; ++n) {
+    const double jn = -std::sqrt(2.0 * n + 1.0) * kEgm96Cbar[n];
+    EXPECT_NEAR(kEgm96.j[static_cast<std::size_t>(n)] / jn, 1.0, 1e-11) << "J" << n;
+  }
+  // And the force model uses them: each degree's potential term equals −(μ/r) J_n (R_e/r)^n P_n(z/r) with J_n
+  // from the published C̄n0, to rounding (1e-12 relative to the term, plus the 1e-11 of the constants).
+  const Vec3 r(4.0e6, -3.0e6, 4.9e6);
+  const double rn = r.norm(), u = r.z() / rn, mu = kEgm96.mu_m3ps2, re = kEgm96.radius_m;
+  for (int n = 2; n <= 6; ++n) {
+    const double term = zonal_potential(r, kEgm96, n) - zonal_potential(r, kEgm96, n - 1);
+    const double jn = -std::sqrt(2.0 * n + 1.0) * kEgm96Cbar[n];
+    const double expected = -(mu / rn) * jn * std::pow(re / rn, n) * legendre(n, u);
+    EXPECT_NEAR(term / expected, 1.0, 2e-11) << "degree " << n;
+  }
+}
+
+TEST(Gravity, J3AccelerationMatchesClosedForm) {
+  // The J3 acceleration written out (∇ of −(μ/r) J3 (R_e/r)³ P3, e.g. [Vallado2013] Sec. 8.6.1):
+  // a_x,y = −(5 J3 μ R_e³ x,y / 2r⁷)(3z − 7z³/r²), a_z = −(5 J3 μ R_e³ / 2r⁷)(6z² − 7z⁴/r² − 3r²/5), with the
+  // published J3; the library's degree-3 minus degree-2 acceleration agrees to rounding (1e-11 relative).
+  const double j3 = -std::sqrt(7.0) * kEgm96Cbar[3], mu = kEgm96.mu_m3ps2, re = kEgm96.radius_m;
+  for (const Vec3& r : {Vec3(4.0e6, -3.0e6, 4.9e6), Vec3(6.9e6, 1.0e6, -0.5e6), Vec3(1.0e6, 0.5e6, 6.9e6)}) {
+    const double rn = r.norm(), z = r.z(), k = -5 * j3 * mu * std::pow(re, 3) / (2 * std::pow(rn, 7));
+    const Vec3 expected(k * r.x() * (3 * z - 7 * z * z * z / (rn * rn)),
+                        k * r.y() * (3 * z - 7 * z * z * z / (rn * rn)),
+                        k * (6 * z * z - 7 * std::pow(z, 4) / (rn * rn) - 0.6 * rn * rn));
+    const Vec3 ours = zonal_accel(r, kEgm96, 3) - zonal_accel(r, kEgm96, 2);
+    EXPECT_LT((ours - expected).norm(), 1e-11 * expected.norm()) << r.transpose();
+  }
 }
 
 }  // namespace
