@@ -71,7 +71,7 @@ int run_validate(const ValidateOptions& o) {
     }
     if (!o.json) {
       fmt::print("== {}: {}\n", c->name, c->title);
-      fmt::print("{:<{}} {:<{}} {:>15} {:>15} {:>12} {:<4} {:<10}  {}\n", "quantity", wq, "unit", wu,
+      fmt::print("{:<{}} {:<{}} {:>18} {:>18} {:>12} {:<4} {:<11}  {}\n", "quantity", wq, "unit", wu,
                  "reference", "ffsim", "tolerance", "pass", "from", "source");
     }
     for (const auto& r : result) {
@@ -93,8 +93,8 @@ int run_validate(const ValidateOptions& o) {
         j["pass"] = pass;
         std::cout << j.dump() << '\n';
       } else {
-        fmt::print("{:<{}} {:<{}} {:>15.8g} {:>15.8g} {:>12} {:<4} {:<10}  {}\n", r.quantity, wq, r.unit, wu,
-                   r.published, r.computed, tolerance_text(r), pass ? "yes" : "NO",
+        fmt::print("{:<{}} {:<{}} {:>18.12g} {:>18.12g} {:>12} {:<4} {:<11}  {}\n", r.quantity, wq, r.unit,
+                   wu, r.published, r.computed, tolerance_text(r), pass ? "yes" : "NO",
                    validation::provenance_name(r.provenance), r.source);
         if (!r.basis.empty()) fmt::print("{:<{}}   tolerance: {}\n", "", wq, r.basis);
       }

@@ -25,7 +25,7 @@ Row rec(std::string quantity, std::string unit, std::string source, double publi
         double tol) {
   return Row{std::move(quantity),
              std::move(unit),
-             "recomputed: " + std::move(source),
+             std::move(source),
              published,
              computed,
              tol,

@@ -66,9 +66,11 @@ TEST(Gravity, HigherZonalsAreSmall) {
 }
 
 // EGM96 fully normalised zonal coefficients C̄n0 as published by NGA/NASA (Lemoine et al. 1998, NASA/TP-1998-
-// 206861; the egm96 coefficient file "EGM96" degree n, order 0), printed to 12 significant digits.
+// 206861; the coefficient file egm96_to360.ascii, rows "n 0"), printed to 12 significant digits. (EGM2008's
+// C̄30…C̄60 — 9.57161207093e-7, 5.39965866638e-7, 6.86702913736e-8, −1.49953927978e-7 — differ from these by
+// 3e-5…2e-3 relative, so this check tells the two models apart.)
 constexpr double kEgm96Cbar[7] = {
-    0, 0, -4.84165371736e-4, 9.57161207093e-7, 5.39965866638e-7, 6.86702913736e-8, -1.49953927978e-7};
+    0, 0, -4.84165371736e-4, 9.57254173792e-7, 5.39873863789e-7, 6.85323475630e-8, -1.49957994714e-7};
 
 double legendre(int n, double u) {  // P_n(u), n = 2..6, written out (not the library's recursion)
   const double u2 = u * u;
