@@ -54,19 +54,22 @@ TEST(VadaliJ2, GravityGradientMatchesFiniteDifferences) {
 
 struct Ex7Case {
   Vec3 r1_km, v1_kmps;
-  double along_err_m, tol_m;
+  double book_drift_m, book_tol_m;  // book's figure reading, truth − model, sign flipped
+  double digest_m;                  // digest [V], model − truth
 };
 
 TEST(VadaliJ2, Examples73And74VersusJ2Truth) {
-  // AC7-7: from the book's ECI ICs, (model − J2 truth) along-track after 15 chief orbits is +11.34 m (Ex 7.3)
-  // and +3.29 m (Ex 7.4), digest [V] with RK4; tolerances 0.5 m and 0.3 m as the digest suggests. Radial and
-  // cross- track errors stay below 5 cm.
+  // AC7-7: from the book's ECI ICs, (model − J2 truth) along-track after 15 chief orbits. The book (Sec. 7.5
+  // L4384, L4394) prints its reading of Figs 7.9/7.10 as truth − model: −11 m (Ex 7.3, printed to the unit:
+  // ±0.5 m) and −3.5 m (Ex 7.4; ±0.25 m, the book's own spread between that reading and its (5.64) estimate
+  // −3.73 m). The digest's independent re-implementation [V] gives +11.34 / +3.29 m (model − truth, printed to
+  // 1 cm: ±0.005 m), asserted too. Radial and cross-track errors stay below 5 cm.
   const StateEci c0{Vec3(5023.558528005, 5023.558528005, 0) * 1e3,
                     Vec3(-1.810956397226, 1.810956397226, 7.041120373157) * 1e3};
   const Ex7Case cases[] = {{Vec3(5023.437579954, 5023.679067423, 0.469973680),
-                            Vec3(-1.810792589537, 1.810419297938, 7.041300610075), 11.34, 0.5},
+                            Vec3(-1.810792589537, 1.810419297938, 7.041300610075), 11.0, 0.5, 11.34},
                            {Vec3(5024.067715322, 5023.402914470, 0.171195964),
-                            Vec3(-1.810892863426, 1.810892391776, 7.040872374521), 3.29, 0.3}};
+                            Vec3(-1.810892863426, 1.810892391776, 7.040872374521), 3.5, 0.25, 3.29}};
   ChiefReference mean;
   mean.a_m = 7100e3;
   mean.i_rad = 70 * kDeg;
@@ -80,7 +83,8 @@ TEST(VadaliJ2, Examples73And74VersusJ2Truth) {
     const Vec3 acc = j2_gravity_eci(c0.pos_eci_m, kEx73);
     const Vec6 x0 = frames::eci_to_lvlh(c0, d0, &acc);
     const Vec6 err = *model.propagate(x0, 0.0, t15) - *truth.propagate(x0, 0.0, t15);
-    EXPECT_NEAR(err(1), k.along_err_m, k.tol_m);
+    EXPECT_NEAR(err(1), k.book_drift_m, k.book_tol_m);
+    EXPECT_NEAR(err(1), k.digest_m, 0.005);
     EXPECT_LT(std::abs(err(0)), 0.05);
     EXPECT_LT(std::abs(err(2)), 0.05);
   }
@@ -140,10 +144,11 @@ TEST(GimAlfriend, Table72OneDayVersusJ2J5Truth) {
   // During the day the error oscillates at the orbital rate with a growing envelope; its largest component
   // is 2.02 m and 2.12 mm/s (near 22–23 h). This residual is second order in the separation (the
   // deputy drifts 9.4 km along-track; with e = 0.1, θ(λ) and r(θ) are curved on that scale): halving δæ
-  // divides it by 4.2 (J2 modelling errors, first order in δæ, would halve). Bounds: the envelope within
-  // 10 % of the book's 2 m / 2 mm/s (read off Figs 7.4–7.5), and the half-size run below 0.3 of it.
-  EXPECT_LT(run.max_pos_m, 2.2);
-  EXPECT_LT(run.max_vel_mps, 2.3e-3);
+  // divides it by 4.2 (J2 modelling errors, first order in δæ, would halve). Bounds: the book's "less than
+  // 2 m / 2 mm/s" about the plotted day (Figs 7.4–7.5), printed to one digit → < 2.5 (as `ffsim validate
+  // ch7-ga`), and the half-size run below 0.3 of it.
+  EXPECT_LT(run.max_pos_m, 2.5);
+  EXPECT_LT(run.max_vel_mps, 2.5e-3);
   const ElementDrivenErrors half = run_table72(ga, table72_elements(), 0.5);
   EXPECT_LT(half.max_pos_m, 0.3 * run.max_pos_m);
   EXPECT_LT(half.max_vel_mps, 0.3 * run.max_vel_mps);

@@ -255,20 +255,21 @@ TEST(SsDragCircular, NoDragEqualsSs) {
 }
 
 TEST(SsDragEccentric, SecularRatesTable42) {
-  // Check 8 (D): Table 4-2 orbit with constant ρ = 2.42e-11 and TECSAS (C_D A/m = 2.3·2.22/175), 1e-4
-  // relative (the digest prints 4–6 digits).
+  // Check 8 (D): Table 4-2 orbit with constant ρ = 2.42e-11 and TECSAS (C_D A/m = 2.3·2.22/175). The digest's
+  // own evaluation (recomputed; the thesis prints none of these), each to half a unit in its last printed
+  // digit (as `ffsim validate reid-ss`).
   const double a = 6814.426e3, e = 0.02, i = 97.13523 * kDeg;
   const double ib = ss_inv_beta(2.42e-11, 2.3 * 2.22 / 175.0, a);
-  EXPECT_NEAR(ib, 4.8116e-6, 1e-4 * 4.8116e-6);
+  EXPECT_NEAR(ib, 4.8116e-6, 5e-11);
   const Vec6 r = ss_drag_secular_rates(a, e, i, ib, kReid);
   const double n = std::sqrt(kReid.mu_m3ps2 / (a * a * a)), day = 86400.0;
-  EXPECT_NEAR(n, 1.12234144e-3, 1e-11);
-  EXPECT_NEAR(r(0), -3.7393e-2, 1e-4 * 3.7393e-2);
-  EXPECT_NEAR(r(1) * day, -4.666e-6, 1e-3 * 4.666e-6);
-  EXPECT_NEAR(r(2) * day / kDeg, -4.309e-4, 1e-3 * 4.309e-4);
-  EXPECT_NEAR(r(3) * day / kDeg, 0.98180, 1e-4 * 0.98180);
-  EXPECT_NEAR(r(4) * day / kDeg, -3.64726, 1e-4 * 3.64726);
-  EXPECT_NEAR((r(5) - n) * day / kDeg, -3.76921, 1e-4 * 3.76921);
+  EXPECT_NEAR(n, 1.12234144e-3, 5e-12);
+  EXPECT_NEAR(r(0), -3.7393e-2, 5e-7);
+  EXPECT_NEAR(r(1) * day, -4.666e-6, 5e-10);
+  EXPECT_NEAR(r(2) * day / kDeg, -4.309e-4, 5e-8);
+  EXPECT_NEAR(r(3) * day / kDeg, 0.98180, 5e-6);
+  EXPECT_NEAR(r(4) * day / kDeg, -3.64726, 5e-6);
+  EXPECT_NEAR((r(5) - n) * day / kDeg, -3.76921, 5e-6);
 }
 
 TEST(SsDragEccentric, ReducesToCwAndShowsCrossTrackOverestimate) {
