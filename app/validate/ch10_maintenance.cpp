@@ -146,36 +146,33 @@ double sum(const std::vector<double>& v) {
 
 std::vector<Row> run_case(double days) {
   const std::string src = "[Alfriend2010] Sec. 10.5.3 L6169 (text on Fig. 10.19)";
-  // The book's simulation (its truth, thruster timing and replanning) is not specified to the printed digit,
-  // so the printed values get the issue's 3 % (totals, 41) or ±0.5 m/s/yr (one-digit "6"; per-deputy 25.8,
-  // which the book gives as the average of seven lines that Fig. 10.19 shows superposed).
-  const std::string b3 =
-      "3 % (issue 3 Done-when): beyond the printed precision (±0.5 m/s/yr) for the simulation details the "
-      "book does not give";
-  const std::string b05 = "±0.5 m/s/yr: \"6\" printed to one digit";
-  const std::string b25 = "±0.5 m/s/yr: 25.8 is printed as the average; each deputy's line is read as on it";
-  const auto r0 = run_formation(0.0, days);
-  const auto r1 = run_formation(-2.723 * kDeg / kDay_s, days);
+  // Printed values to half a unit in their last digit (41, 185, 181, "6": ±0.5 m/s/yr). The book gives 25.8
+  // as the average per satellite of the fuel-balanced formation, whose seven lines Fig. 10.19 shows
+  // superposed: each deputy's row is that figure reading (the text has no figure to read the spread off;
+  // ±0.5 m/s/yr assumed, the one-digit precision of the other values).
+  const std::string b05 = "half a unit in the last printed digit";
+  const std::string b25 =
+      "Fig. 10.19 shows the seven lines on the printed average 25.8; reading ±0.5 assumed";
   std::vector<Row> rows;
   if (!r0.error.empty() || !r1.error.empty()) {
     rows.push_back(
-        {"run failed: " + r0.error + r1.error, "", src, 1.0, NAN, 0.0, true, Provenance::printed, ""});
+        {"run failed: " + r0.error + r1.error, "", src, 1.0, NAN, 0.0, true, Provenance::unspecified, ""});
     return rows;
   }
   // Tolerances: the Done-when 3 % on 41 and the totals; the book prints "6" to one digit (5.5–6.5), so ±0.5.
   const auto P = Provenance::printed;
   rows.push_back(
-      {"Δv per year, α(0) = 0°, α̇ = 0", "m/s/yr", src, 41.0, r0.dv_per_year[0], 0.03, true, P, b3});
+      {"Δv per year, α(0) = 0°, α̇ = 0", "m/s/yr", src, 41.0, r0.dv_per_year[0], 0.5, false, P, b05});
   rows.push_back(
       {"Δv per year, α(0) = 90°, α̇ = 0", "m/s/yr", src, 6.0, r0.dv_per_year[6], 0.5, false, P, b05});
   rows.push_back(
-      {"Δv per year, 7 deputies, α̇ = 0", "m/s/yr", src, 185.0, sum(r0.dv_per_year), 0.03, true, P, b3});
+      {"Δv per year, 7 deputies, α̇ = 0", "m/s/yr", src, 185.0, sum(r0.dv_per_year), 0.5, false, P, b05});
   for (int k = 0; k <= 6; ++k) {
     rows.push_back({fmt::format("Δv per year, α(0) = {}°, α̇ = −2.723°/day", 15 * k), "m/s/yr", src, 25.8,
-                    r1.dv_per_year[k], 0.5, false, P, b25});
+                    r1.dv_per_year[k], 0.5, false, Provenance::figure, b25});
   }
-  rows.push_back({"Δv per year, 7 deputies, α̇ = −2.723°/day", "m/s/yr", src, 181.0, sum(r1.dv_per_year), 0.03,
-                  true, P, b3});
+  rows.push_back({"Δv per year, 7 deputies, α̇ = −2.723°/day", "m/s/yr", src, 181.0, sum(r1.dv_per_year), 0.5,
+                  false, P, b05});
   return rows;
 }
 
