@@ -153,13 +153,14 @@ std::vector<Row> run_case(double days) {
   const std::string b05 = "half a unit in the last printed digit";
   const std::string b25 =
       "Fig. 10.19 shows the seven lines on the printed average 25.8; reading ±0.5 assumed";
+  const auto r0 = run_formation(0.0, days);
+  const auto r1 = run_formation(-2.723 * kDeg / kDay_s, days);
   std::vector<Row> rows;
   if (!r0.error.empty() || !r1.error.empty()) {
     rows.push_back(
         {"run failed: " + r0.error + r1.error, "", src, 1.0, NAN, 0.0, true, Provenance::unspecified, ""});
     return rows;
   }
-  // Tolerances: the Done-when 3 % on 41 and the totals; the book prints "6" to one digit (5.5–6.5), so ±0.5.
   const auto P = Provenance::printed;
   rows.push_back(
       {"Δv per year, α(0) = 0°, α̇ = 0", "m/s/yr", src, 41.0, r0.dv_per_year[0], 0.5, false, P, b05});
