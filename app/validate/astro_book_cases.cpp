@@ -56,7 +56,7 @@ const std::string kV7 = "digest seed-001-book-ch6-8.md [V] (scratch re-implement
 // Ex 2.2 / 2.3 (book L1094–1108; digest §2.8, AC-03, AC-04); unit test
 // tests/unit/astro/elements/orbital_elements_test.cpp. Constants as the book's Ex 2.2 text (astro::kBook).
 std::vector<Row> ch2_j2() {
-  const std::string s22 = "[Alfriend2010] Ex 2.2 (L1096)", s23 = "[Alfriend2010] Ex 2.3 (L1104–1108)";
+  const std::string s22 = "[Alfriend2010] Ex 2.2 (L1096)", s23 = "[Alfriend2010] Ex 2.3 (L1102–1108)";
   const double a = 7100e3, i = 70 * kDeg;
   const auto r = elements::j2_secular_rates(a, 0.0, i, kBook);
   const double period = 2 * kPi / r.mean_motion_radps;
