@@ -1,8 +1,9 @@
 # [Alfriend2010] Sec. 7.5, Examples 7.3 and 7.4 (digest shared/research/seed-001-book-ch6-8.md AC7-7):
 # a 0.5 km projected circular orbit about a mean-circular chief (ā = 7100 km, ī = 70°, Ω = 45°) under J2,
-# 15 chief orbits. The book gives the ECI initial states; its published result is the along-track error of
-# Vadali's linearised J2 model after 15 orbits: +11.34 m (Ex 7.3, α = 0: cross-track from δi, J2-matched
-# δā = −0.983 m (7.140)) and +3.29 m (Ex 7.4, α = 90°: from δΩ, δā = 0). Given as states, every model starts
+# 15 chief orbits. The book gives the ECI initial states; its result is the in-track drift of Vadali's
+# linearised J2 model vs the nonlinear simulation in 15 orbits, read off Figs 7.9/7.10 and printed as −11 m
+# (Ex 7.3, α = 0: cross-track from δi, J2-matched δā = −0.983 m (7.140)) and −3.5 m (Ex 7.4, α = 90°: from
+# δΩ, δā = 0), truth − model; ffsim's model − truth is +11.34 / +3.29 m (as the digest's recomputation). Given as states, every model starts
 # from the state (init: state); SS's ≈ 150 m along-track on Ex 7.3 is its missing δi coupling (README).
 name: vadali-ex73-pco-j2
 title: "PCO ρ = 0.5 km at 7100 km, J2 truth, 15 orbits (book Ex 7.3/7.4)"
