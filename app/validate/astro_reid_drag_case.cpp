@@ -12,7 +12,7 @@
 // scenarios/cases/reid-tecsas-300km-drag.yaml. Metrics as the digest's §4.B: drift = change of the one-orbit
 // mean of the LVLH Δy between the first and the last orbit of the 24 h; shrink = change of half the
 // peak-to-peak Δx, first orbit vs last orbit. That SS state is not drift-free under a full J2 truth (its mean
-// δa is off by ~8 cm: +7.1 m in 24 h with J2 alone), so the drag-induced drift is J2 + drag minus J2 only.
+// δa is off by ~5 cm: +7.1 m in 24 h with J2 alone), so the drag-induced drift is J2 + drag minus J2 only.
 // Measured: drag-induced drift +0.2 m (as the digest's Ch. 5 model, not the Ch. 3 model's −4.6 m, which comes
 // from the chief's km-scale oscillation about the SS reference at the orbital frequency modulating the
 // density — an artefact of that model's reference, absent when both spacecraft are integrated in ECI);
