@@ -23,6 +23,13 @@ PER_SC_TABLES = ["housekeeping", "nav_state", "truth_state"]
 
 _started = []  # Popen objects this test started: stopped at exit
 
+# Inside tests/support/isolated.sh (a private mount namespace, propagation private) the test's files go to a
+# tmpfs over /tmp that only this namespace sees: they vanish with it, even when CTest kills the test.
+if (os.environ.get("FFSIM_ISOLATED") == "1" and os.environ.get("FFSIM_FAULT_KEEP") != "1"
+        and os.environ.get("FFSIM_FAULT_TMP") != "1"):
+    subprocess.run(["mount", "-t", "tmpfs", "-o", "size=4g,mode=1777", "ffsim-fault-tmp", "/tmp"], check=True)
+    os.environ["FFSIM_FAULT_TMP"] = "1"
+
 
 def _stop_all():
     for p in _started:
@@ -193,7 +200,8 @@ def table(title, header, rows):
 
 def tmpdir(prefix):
     d = tempfile.mkdtemp(prefix=f"ffsim-fault-{prefix}-")
-    atexit.register(shutil.rmtree, d, True)
+    if os.environ.get("FFSIM_FAULT_KEEP") != "1":  # FFSIM_FAULT_KEEP=1: left for a look afterwards
+        atexit.register(shutil.rmtree, d, True)
     return d
 
 

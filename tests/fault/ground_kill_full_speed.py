@@ -2,7 +2,9 @@
 # (issue 15 item 7): `ffsim run` restarts it with --resume (ground.restart: on-failure, DESIGN §6) and the
 # sources replay what the archive had not acknowledged. Expected: rows lost 0, no duplicates, the file sound.
 # The restart takes about 4 s; at ~900 steps/s that is more than recorder.max_steps, so this fails for as long
-# as services/bus/recorder.hpp drops samples older than max_steps instead of holding the lockstep.
+# as services/bus/recorder.hpp drops samples older than max_steps instead of holding the lockstep — provided
+# the run is fast enough that more than max_steps steps pass without the ground (the table says how many did:
+# on a loaded machine fewer do, and the loss may not show).
 # usage: ground_kill_full_speed.py [SEEDS...]
 import os
 import signal
@@ -25,7 +27,7 @@ def one(base, n, steps, seed):
     if reached:
         os.kill(pids["ground"], signal.SIGKILL)
     snap = F.snapshot(run.archive, at)
-    run.wait(600)
+    run.wait(90)  # an 8000-step run takes ~10 s at full speed; slower is reported, not waited for
     expected = {t: steps * n for t in F.PER_SC_TABLES}
     expected["step_status"] = steps
     rows = {t: F.query(run.archive, f"SELECT COUNT(*) FROM {t}", 0) for t in expected}
@@ -34,10 +36,12 @@ def one(base, n, steps, seed):
     lost_committed = sum(max(0, snap[t] - end[t]) for t in snap)
     dups = F.duplicates(run.archive)
     integ = F.integrity(run.archive)
+    exit_text = run.code if run.code is not None else f"none: not ended 90 s after the kill (at step {F.committed_step(run.archive)})"
+    absent = F.query(run.archive, "SELECT COUNT(*) FROM step_status WHERE ground_present = 0", 0)
     resumed = F.query(run.archive, "SELECT value FROM run_info WHERE key = 'ground_session'", "?")
     ok = reached and run.code == 0 and lost == 0 and dups == 0 and integ == "ok" and lost_committed == 0
     F.keep_logs_on_failure(d, ok and resumed == "2")
-    return [f"N={n} ({base})", seed, steps, at, run.code, resumed, lost, ", ".join(
+    return [f"N={n} ({base})", seed, steps, at, absent, f"{steps / run.wall:.0f}", exit_text, resumed, lost, ", ".join(
         f"{t} {expected[t] - rows[t]}" for t in expected), lost_committed, dups, integ, f"{run.wall:.1f}",
         "pass" if ok else "FAIL"], ok
 
@@ -52,7 +56,8 @@ def main():
             rows.append(row)
             all_ok &= ok
     F.table("Ground SIGKILL at full speed (expected: exit 0, rows lost 0, no duplicates, integrity ok)",
-            ["case", "seed", "steps", "killed at committed step", "exit", "ground_session", "rows lost",
+            ["case", "seed", "steps", "killed at committed step", "steps without the ground (recorder.max_steps 3600)",
+             "steps/s", "exit", "ground_session", "rows lost",
              "lost per table", "committed rows lost", "duplicates", "integrity", "wall s", "result"], rows)
     return 0 if all_ok else 1
 

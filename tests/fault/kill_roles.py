@@ -49,7 +49,8 @@ def classify(run, archive, steps):
     if run.code == 0:
         return "SILENT LOSS", f"exit 0 but rows missing: {gaps}"
     if drops:
-        return "dropped", f"exit {run.code}, {drops}; first error: {first_error}"
+        return "dropped", f"exit {run.code}, {drops}; first error: {first_error}" + (
+            f" (rows missing: {gaps})" if gaps else "")
     if errors:
         return "failed", f"exit {run.code}: {first_error}" + (f" (rows missing: {gaps})" if gaps else "")
     return "UNCLEAR", f"exit {run.code}, no error line" + (f", rows missing: {gaps}" if gaps else "")

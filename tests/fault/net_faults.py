@@ -83,7 +83,7 @@ def impair():
 def partition():
     steps, realtime, timeout_s, down_s = 300, 20, 3, 6
     rows, ok_all = [], True
-    for victim in ("sc3", "ground"):
+    for victim in sys.argv[2:] or ("sc3", "ground"):
         d = F.tmpdir("part")
         net = netsim.Network(d, ROLES)
         net.start_switch(seed=7)
