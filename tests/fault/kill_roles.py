@@ -66,7 +66,10 @@ def trial(i, role, sig, step, seed):
     if role == "console":
         console = F.spawn([os.path.join(F.BIN, "ffsim"), "console", "watch", "--runs-dir", run.runs],
                           os.path.join(d, "console.txt"))
-    reached = F.wait_step(run.archive, step, BOUND_S, run.proc)
+    # The archive commits every recorder.commit_period_steps (60): wait for the commit before STEP, then for
+    # the paced steps left (the world steps at REALTIME steps a second).
+    reached = F.wait_step(run.archive, max(0, step - 60), BOUND_S, run.proc)
+    time.sleep(max(0, step - F.committed_step(run.archive)) / REALTIME)
     target = {"world": "world", "ground": "ground", "chief": "sc-1", "deputy": "sc-2"}.get(role)
     pid = console.pid if console else pids[target]
     at = F.committed_step(run.archive)
@@ -85,7 +88,7 @@ def trial(i, role, sig, step, seed):
     dups = F.duplicates(run.archive)
     ok = reached and kind not in ("HANG", "UNCLEAR", "SILENT LOSS") and lost == 0 and dups == 0
     F.keep_logs_on_failure(d, ok)
-    return [i, role, f"SIG{sig}", at, EXPECTED[(role, sig)], kind, detail, lost, dups,
+    return [i, role, f"SIG{sig}", step, at, EXPECTED[(role, sig)], kind, detail, lost, dups,
             f"{run.wall:.1f}", "pass" if ok else "FAIL"], ok, kind == EXPECTED[(role, sig)]
 
 
@@ -105,7 +108,7 @@ def main():
         print("trial", *row, flush=True)
     F.table(f"Kill/stop trials (seed {seed}; N = {N}, {STEPS} steps at --realtime {REALTIME}, member timeout "
             f"{TIMEOUT_S} s, SIGSTOP held {STOP_S} s)",
-            ["#", "role", "signal", "committed step at signal", "expected", "measured", "detail",
+            ["#", "role", "signal", "planned step", "committed step at signal", "expected", "measured", "detail",
              "committed rows lost", "duplicates", "wall s", "result"], rows)
     print(f"outcome as expected in {matched} of {trials} trials")
     return 0 if all_ok else 1
