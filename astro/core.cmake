@@ -14,6 +14,10 @@ list(APPEND FFSIM_ASTRO_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/force/atmosphere.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/force/drag.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/force/thrust.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/force/ephemeris.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/force/shadow.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/force/srp.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/force/third_body.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/force/force_model.cpp
 )
 list(APPEND FFSIM_ASTRO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/propagation/propagator.cpp)

@@ -19,3 +19,8 @@ ffsim_add_unit_test(astro_mean_elements_test
 ffsim_add_unit_test(astro_frames_test
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/frames/lvlh_test.cpp
   DEPS ffsim_astro)
+# The Sun/Moon ephemerides, the Earth's shadow, SRP and third bodies (issue 19 item 4).
+ffsim_add_unit_test(astro_force_srp_third_body_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/force/ephemeris_test.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/force/shadow_srp_third_body_test.cpp
+  DEPS ffsim_astro)
