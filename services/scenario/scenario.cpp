@@ -148,6 +148,9 @@ void read_hardware(MapReader& r, SpacecraftConfig& sc) {
   r.number("min_impulse_bit_ns", sc.min_impulse_bit_ns, Range::non_negative());
   r.number("cd", sc.cd, Range::positive());
   r.number("area_m2", sc.area_m2, Range::positive());
+  r.number("cr", sc.cr, Range::closed(1.0, 2.0));
+  double srp_area = 0.0;
+  if (r.number("srp_area_m2", srp_area, Range::positive())) sc.srp_area_m2 = srp_area;
   r.number("thruster_magnitude_sigma", sc.thruster_magnitude_sigma, Range::half_open(0.0, 1.0));
   r.angle_deg("thruster_pointing_sigma_deg", sc.thruster_pointing_sigma_rad, Range::closed(0.0, 90.0));
 }
@@ -254,6 +257,10 @@ class Loader {
     }
     t.enumeration("drag", s_.truth.drag, detail::drag_names());
     t.number("harris_priester_n", s_.truth.harris_priester_n, Range::closed(2.0, 6.0));
+    t.boolean("srp", s_.truth.srp);
+    t.enumeration("shadow", s_.truth.shadow, detail::shadow_names());
+    t.boolean("sun_third_body", s_.truth.sun_third_body);
+    t.boolean("moon_third_body", s_.truth.moon_third_body);
     if (t.string("integrator_preset", s_.truth.integrator_preset) &&
         s_.truth.integrator_preset != "default" && s_.truth.integrator_preset != "precise") {
       t.error("integrator_preset",

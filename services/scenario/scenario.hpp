@@ -33,6 +33,12 @@ struct TruthModel {
       astro::force::DragModel::harris_priester;  // none|exponential|harris_priester
   double harris_priester_n = 6.0;                // cos^n exponent: 2 low inclination … 6 polar
   std::string integrator_preset = "default";     // default|precise (astro propagator presets)
+  // Off by default (issue 19 item 4): cannonball SRP with each spacecraft's cr and srp_area_m2 at its truth
+  // mass, in the Earth's shadow of `shadow`; the Sun's and the Moon's point masses (astro/force/ephemeris.hpp).
+  bool srp = false;
+  astro::force::ShadowModel shadow = astro::force::ShadowModel::conical;  // conical|cylindrical|none
+  bool sun_third_body = false;
+  bool moon_third_body = false;
 };
 
 // The formation reference orbit at the epoch (initially the chief's), Brouwer-mean classical elements.
@@ -69,7 +75,10 @@ struct SpacecraftConfig {
   double max_thrust_n = 0.1;
   double min_impulse_bit_ns = 1e-3;  // N·s
   double cd = 2.2;
-  double area_m2 = 1.0;                      // drag reference area
+  double area_m2 = 1.0;               // drag reference area
+  double cr = 1.5;                    // SRP radiation pressure coefficient, 1 (absorbing) … 2
+  std::optional<double> srp_area_m2;  // SRP cross-section; absent: area_m2
+  double srp_area() const { return srp_area_m2.value_or(area_m2); }
   double thruster_magnitude_sigma = 0.0;     // 1σ relative magnitude error (truth only)
   double thruster_pointing_sigma_rad = 0.0;  // 1σ pointing error (truth only)
   Slot slot;
@@ -293,5 +302,6 @@ const char* to_string(RestartPolicy r);
 const char* to_string(FuelBalancing f);
 const char* to_string(EventKind k);
 const char* to_string(astro::force::DragModel d);
+const char* to_string(astro::force::ShadowModel m);
 
 }  // namespace ffsim::scenario

@@ -73,6 +73,13 @@ const std::vector<std::pair<std::string, astro::force::DragModel>>& drag_names()
       {"harris_priester", astro::force::DragModel::harris_priester}};
   return names;
 }
+const std::vector<std::pair<std::string, astro::force::ShadowModel>>& shadow_names() {
+  static const std::vector<std::pair<std::string, astro::force::ShadowModel>> names{
+      {"conical", astro::force::ShadowModel::conical},
+      {"cylindrical", astro::force::ShadowModel::cylindrical},
+      {"none", astro::force::ShadowModel::none}};
+  return names;
+}
 
 namespace {
 template <class E>
@@ -97,6 +104,7 @@ const char* to_string(RestartPolicy r) { return detail::name_of(detail::restart_
 const char* to_string(FuelBalancing f) { return detail::name_of(detail::fuel_balancing_names(), f); }
 const char* to_string(EventKind k) { return detail::name_of(detail::event_kind_names(), k); }
 const char* to_string(astro::force::DragModel d) { return detail::name_of(detail::drag_names(), d); }
+const char* to_string(astro::force::ShadowModel m) { return detail::name_of(detail::shadow_names(), m); }
 
 bool joint_filter_runs(const Nav& nav, std::size_t deputies) {
   return nav.cooperative == Cooperative::on ||

@@ -31,6 +31,7 @@ const std::vector<std::pair<std::string, RestartPolicy>>& restart_names();
 const std::vector<std::pair<std::string, FuelBalancing>>& fuel_balancing_names();
 const std::vector<std::pair<std::string, EventKind>>& event_kind_names();
 const std::vector<std::pair<std::string, astro::force::DragModel>>& drag_names();
+const std::vector<std::pair<std::string, astro::force::ShadowModel>>& shadow_names();
 
 // Read a section from parent key `key` into out (defaults kept for absent keys).
 void read_sensors(MapReader& parent, const std::string& key, Sensors& out);

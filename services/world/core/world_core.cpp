@@ -25,7 +25,12 @@ Result<std::unique_ptr<WorldCore>> WorldCore::create(const scenario::Scenario& s
     fc.drag = scenario.truth.drag;
     fc.harris_priester_n = scenario.truth.harris_priester_n;
     fc.cd_area_over_mass_m2pkg = sc.cd * sc.area_m2 / sc.mass_kg;
-    fc.reference_mass_kg = sc.mass_kg;  // drag scales with the current truth mass
+    fc.reference_mass_kg = sc.mass_kg;  // drag (and SRP) scale with the current truth mass
+    fc.srp = scenario.truth.srp;
+    fc.cr_area_over_mass_m2pkg = sc.cr * sc.srp_area() / sc.mass_kg;
+    fc.shadow = scenario.truth.shadow;
+    fc.sun_gravity = scenario.truth.sun_third_body;
+    fc.moon_gravity = scenario.truth.moon_third_body;
     Body body;
     body.config = &sc;
     body.model = std::make_unique<astro::force::ForceModel>(fc, scenario.epoch);

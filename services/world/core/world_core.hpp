@@ -1,6 +1,7 @@
 #pragma once
 // The world's pure core (DESIGN §1, §4): the truth orbit of every spacecraft (one CVODE integrator each, the
-// scenario's force model with each spacecraft's C_D·A/m at its truth mass), thrust as the thruster delivers
+// scenario's force model with each spacecraft's C_D·A/m and, when the scenario turns SRP on, C_R·A/m at its
+// truth mass; the Sun and Moon when turned on), thrust as the thruster delivers
 // it, the sensors of each step, and the scripted faults. It knows nothing of DDS; world_node.cpp wires it to
 // topics. Determinism: same scenario and seed → the same numbers, whatever the order of calls within a step.
 #include <cstdint>

@@ -2,3 +2,4 @@ ffsim_add_unit_test(world_noise_test SOURCES noise_test.cpp DEPS ffsim_world_cor
 ffsim_add_unit_test(world_sensors_test SOURCES sensors_test.cpp DEPS ffsim_world_core)
 ffsim_add_unit_test(world_core_test SOURCES world_core_test.cpp DEPS ffsim_world_core)
 ffsim_add_unit_test(world_wire_test SOURCES wire_test.cpp DEPS ffsim_world_node)
+ffsim_add_unit_test(world_srp_differential_test SOURCES srp_differential_test.cpp DEPS ffsim_world_core)
