@@ -75,6 +75,14 @@ void read_truth(MapReader& top, CompareCase& c) {
   t.number("cd_area_over_mass_m2pkg", c.truth.cd_area_over_mass_m2pkg, Range::non_negative());
   std::string preset = "default";
   if (t.one_of("preset", preset, {"default", "precise"})) c.truth.precise = preset == "precise";
+  t.boolean("srp", c.truth.srp);
+  t.enumeration("shadow", c.truth.shadow,
+                {{"conical", astro::force::ShadowModel::conical},
+                 {"cylindrical", astro::force::ShadowModel::cylindrical},
+                 {"none", astro::force::ShadowModel::none}});
+  t.number("cr_area_over_mass_m2pkg", c.truth.cr_area_over_mass_m2pkg, Range::non_negative());
+  t.boolean("sun_third_body", c.truth.sun_third_body);
+  t.boolean("moon_third_body", c.truth.moon_third_body);
   t.finish();
 }
 
@@ -120,6 +128,8 @@ SpacecraftCase read_spacecraft(MapReader& s, bool deputy,
   s.number("mass_kg", sc.mass_kg, Range::positive());
   double cda = 0.0;
   if (s.number("cd_area_over_mass_m2pkg", cda, Range::non_negative())) sc.cd_area_over_mass_m2pkg = cda;
+  double cra = 0.0;
+  if (s.number("cr_area_over_mass_m2pkg", cra, Range::non_negative())) sc.cr_area_over_mass_m2pkg = cra;
   if (deputy) {
     if (auto start = read_start(s)) sc.start = *start;
   }

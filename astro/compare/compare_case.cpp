@@ -117,6 +117,11 @@ force::ForceModelConfig force_config(const CompareCase& c, const SpacecraftCase&
   f.drag = c.truth.drag;
   f.cd_area_over_mass_m2pkg = sc.cd_area_over_mass_m2pkg.value_or(c.truth.cd_area_over_mass_m2pkg);
   f.reference_mass_kg = sc.mass_kg;
+  f.srp = c.truth.srp;
+  f.shadow = c.truth.shadow;
+  f.cr_area_over_mass_m2pkg = sc.cr_area_over_mass_m2pkg.value_or(c.truth.cr_area_over_mass_m2pkg);
+  f.sun_gravity = c.truth.sun_third_body;
+  f.moon_gravity = c.truth.moon_third_body;
   return f;
 }
 
@@ -399,6 +404,16 @@ Result<void> check_case(const CompareCase& c) {
                       fmt::format("chief.mass_kg = {}: must be > 0", c.chief.mass_kg));
   }
   return {};
+}
+
+force::ForceModelConfig truth_force_config(const CompareCase& c, const SpacecraftCase& sc) {
+  return force_config(c, sc);
+}
+
+Result<StateEci> initial_state(const CompareCase& c, const SpacecraftCase& sc) {
+  if (sc.init == InitKind::relative_lvlh)
+    return make_error(ErrorCode::invalid_argument, fmt::format("{}: given relative to the chief", sc.name));
+  return state_from_elements(sc, c.earth);
 }
 
 Result<CompareReport> run_compare(const CompareCase& c, const ProgressFn& progress) {

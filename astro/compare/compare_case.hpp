@@ -76,6 +76,7 @@ struct SpacecraftCase {
   StateEci eci;                          // for eci
   double mass_kg = 100.0;
   std::optional<double> cd_area_over_mass_m2pkg;  // empty: the truth default
+  std::optional<double> cr_area_over_mass_m2pkg;  // SRP C_R·A/m; empty: the truth default
   std::optional<ModelStart> start;                // deputies: empty = the case's
 };
 
@@ -84,6 +85,12 @@ struct TruthCase {
   force::DragModel drag = force::DragModel::none;
   double cd_area_over_mass_m2pkg = 0.0;  // default C_D·A/m of every spacecraft
   bool precise = false;                  // propagation preset: default or precise
+  // Off by default (issue 19 item 4; astro/force/force_model.hpp): cannonball SRP, the Sun and the Moon.
+  bool srp = false;
+  force::ShadowModel shadow = force::ShadowModel::conical;
+  double cr_area_over_mass_m2pkg = 0.0;  // default C_R·A/m of every spacecraft
+  bool sun_third_body = false;
+  bool moon_third_body = false;
 };
 
 struct CompareCase {
@@ -146,5 +153,11 @@ struct CompareReport {
 using ProgressFn = std::function<void(double fraction, std::string_view stage)>;
 
 Result<CompareReport> run_compare(const CompareCase& c, const ProgressFn& progress = {});
+
+// The truth force model of one spacecraft of the case (its C_D·A/m and C_R·A/m or the truth's defaults).
+force::ForceModelConfig truth_force_config(const CompareCase& c, const SpacecraftCase& sc);
+// The osculating ECI state at the epoch of a spacecraft given in elements or ECI (invalid_argument for a
+// relative_lvlh deputy).
+Result<StateEci> initial_state(const CompareCase& c, const SpacecraftCase& sc);
 
 }  // namespace ffsim::astro::compare
