@@ -1,5 +1,6 @@
 // `ffsim astro compare CASE.yaml [--json]`: relative-motion models against a numerical truth (issue 3 item
-// 7). The case format is documented in README.md, "Model comparison and validation"; the work is done by
+// 7). `ffsim astro forces CASE.yaml [--json]`: the magnitude of every truth force term at the case's chief
+// (issue 19 item 4; app/astro_forces.hpp). The case format is documented in README.md, "Model comparison and validation"; the work is done by
 // astro/compare (pure), the case file is read by astro_case_yaml.cpp. Bad input (any case-file error) → exit
 // 2 with file:line, field, problem.
 #include <fmt/core.h>
@@ -11,6 +12,7 @@
 #include <string>
 
 #include "app/astro_case_yaml.hpp"
+#include "app/astro_forces.hpp"
 #include "app/cli.hpp"
 #include "astro/compare/compare_case.hpp"
 #include "base/error.hpp"
@@ -50,6 +52,10 @@ void print_table(const astro::compare::CompareCase& c, const astro::compare::Com
       "truth: constants {}, zonal degree {}, drag {}, preset {}; {} samples over {:.0f} s ({:.2f} h)\n",
       c.earth.name, c.truth.zonal_degree, drag_name(c.truth.drag), c.truth.precise ? "precise" : "default",
       r.samples, r.duration_s, r.duration_s / 3600.0);
+  if (c.truth.srp || c.truth.sun_third_body || c.truth.moon_third_body) {
+    fmt::print("truth also: {}{}{}\n", c.truth.srp ? "SRP " : "", c.truth.sun_third_body ? "Sun " : "",
+               c.truth.moon_third_body ? "Moon" : "");
+  }
   if (c.elements_are) {
     fmt::print("elements_are: {} (stated by the case)\n", astro::compare::convention_name(*c.elements_are));
   }
@@ -119,6 +125,51 @@ int run_compare_command(const CompareOptions& o) {
   return kExitOk;
 }
 
+int run_forces_command(const CompareOptions& o) {
+  auto parsed = load_compare_case(o.case_file);
+  if (!parsed) throw InputError(parsed.error().message);
+  const auto& c = *parsed;
+  auto report = force_magnitudes(c);
+  if (!report) {
+    spdlog::error("astro forces {}: {}", o.case_file, report.error().message);
+    return kExitFailed;
+  }
+  const double two_body = report->rows.front().at_epoch_mps2;
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["case"] = c.name;
+    j["epoch"] = c.epoch.to_iso8601();
+    j["altitude_m"] = report->altitude_m;
+    j["period_s"] = report->period_s;
+    j["sunlit_fraction"] = report->sunlit_fraction;
+    auto& rows = j["forces"] = nlohmann::ordered_json::array();
+    for (const auto& r : report->rows) {
+      nlohmann::ordered_json x;
+      x["force"] = r.name;
+      x["on"] = r.on;
+      x["at_epoch_mps2"] = r.at_epoch_mps2;
+      x["orbit_mean_mps2"] = r.orbit_mean_mps2;
+      x["orbit_max_mps2"] = r.orbit_max_mps2;
+      rows.push_back(x);
+    }
+    std::cout << j.dump() << '\n';
+  } else {
+    fmt::print("case {}: chief {} at {:.1f} km altitude, epoch {}, period {:.1f} s, sunlit fraction {:.3f}\n",
+               c.name, c.chief.name.empty() ? "chief" : c.chief.name, report->altitude_m / 1e3,
+               c.epoch.to_iso8601(), report->period_s, report->sunlit_fraction);
+    fmt::print("|a| in m/s², at the epoch and over one osculating Kepler orbit (360 samples)\n");
+    fmt::print("{:<10} {:<4} {:>12} {:>12} {:>12} {:>12}\n", "force", "in", "at epoch", "orbit mean",
+               "orbit max", "/two-body");
+    for (const auto& r : report->rows) {
+      fmt::print("{:<10} {:<4} {:>12.4e} {:>12.4e} {:>12.4e} {:>12.3e}\n", r.name, r.on ? "on" : "off",
+                 r.at_epoch_mps2, r.orbit_mean_mps2, r.orbit_max_mps2,
+                 two_body > 0.0 ? r.at_epoch_mps2 / two_body : 0.0);
+    }
+  }
+  std::cout.flush();
+  return kExitOk;
+}
+
 }  // namespace
 
 void add_astro_command(CLI::App& app) {
@@ -134,6 +185,14 @@ void add_astro_command(CLI::App& app) {
       ->required();
   c->add_flag("--json", compare.json, "one JSON object per (deputy, model) on stdout");
   set_runner(c, [] { return run_compare_command(compare); });
+
+  static CompareOptions forces;
+  auto* f = astro->add_subcommand(
+      "forces",
+      "magnitude of every truth force term (two-body, J2, J3-J6, drag, SRP, Sun, Moon) at a case's chief");
+  f->add_option("case", forces.case_file, "case file (YAML; the `ffsim astro compare` format)")->required();
+  f->add_flag("--json", forces.json, "one JSON object on stdout");
+  set_runner(f, [] { return run_forces_command(forces); });
 }
 
 }  // namespace ffsim::cli

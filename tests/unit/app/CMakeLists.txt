@@ -13,3 +13,9 @@ set_tests_properties(app_astro_compare_bad_case_exit2 app_validate_unknown_case_
 # The full ch10-maintenance year of `ffsim validate` (≈ 1.5 min in Release): label validation.
 ffsim_add_unit_test(app_ch10_maintenance_test SOURCES ch10_maintenance_test.cpp DEPS ffsim_validate ffsim_control
   LABEL validation TIMEOUT 900)
+# `ffsim astro forces` on the demo orbit: LEO ordering and magnitudes (issue 19 item 4); the binary's --json.
+ffsim_add_unit_test(app_astro_forces_test SOURCES astro_forces_test.cpp DEPS ffsim_cli)
+add_test(NAME app_astro_forces_json
+         COMMAND sh -c "\"$0\" --log-level warn astro forces --json \"$1\" | grep -q '\"force\":\"SRP\",\"on\":true'"
+                 $<TARGET_FILE:ffsim> ${PROJECT_SOURCE_DIR}/scenarios/cases/demo-orbit-forces.yaml)
+set_tests_properties(app_astro_forces_json PROPERTIES LABELS unit TIMEOUT 60)

@@ -225,3 +225,34 @@ TEST(AstroCaseYaml, MissingFileIsAnIoError) {
 
 }  // namespace
 }  // namespace ffsim::cli
+
+namespace ffsim::cli {
+namespace {
+TEST(AstroCaseYaml, NewForceKeysOffByDefaultAndRead) {
+  // Issue 19 item 4: the SRP, shadow and third-body keys are off by default, read when given, and reach the
+  // truth force model of each spacecraft (a deputy's C_R·A/m overrides the truth's).
+  auto r = parse_compare_case(kGood, "case.yaml");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  EXPECT_FALSE(r->truth.srp);
+  EXPECT_FALSE(r->truth.sun_third_body);
+  EXPECT_FALSE(r->truth.moon_third_body);
+  const auto f0 = astro::compare::truth_force_config(*r, r->chief);
+  EXPECT_FALSE(f0.srp || f0.sun_gravity || f0.moon_gravity);
+  const std::string on = replace(
+      replace(kGood, "  drag: none",
+              "  drag: none\n  srp: true\n  shadow: cylindrical\n  cr_area_over_mass_m2pkg: 0.02\n"
+              "  sun_third_body: true\n  moon_third_body: true"),
+      "  - name: d1", "  - name: d1\n    cr_area_over_mass_m2pkg: 0.05");
+  r = parse_compare_case(on, "case.yaml");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  const auto fc = astro::compare::truth_force_config(*r, r->chief);
+  const auto fd = astro::compare::truth_force_config(*r, r->deputies[0]);
+  EXPECT_TRUE(fc.srp && fc.sun_gravity && fc.moon_gravity);
+  EXPECT_EQ(fc.shadow, astro::force::ShadowModel::cylindrical);
+  EXPECT_DOUBLE_EQ(fc.cr_area_over_mass_m2pkg, 0.02);
+  EXPECT_DOUBLE_EQ(fd.cr_area_over_mass_m2pkg, 0.05);
+  expect_error(replace(kGood, "  drag: none", "  drag: none\n  shadow: penumbral"), {"truth.shadow"});
+  expect_error(replace(kGood, "  drag: none", "  drag: none\n  srp: maybe"), {"truth.srp"});
+}
+}  // namespace
+}  // namespace ffsim::cli
