@@ -78,7 +78,8 @@ nav:
   filter: ekf
   prediction: nonlinear_j2
   cooperative: auto         # three deputies: one joint filter of the formation on every spacecraft
-  process_noise_accel_mps2: 3.0e-9
+  process_noise_accel_mps2: 3.0e-7   # covers the differential SRP (3.3e-7 m/s^2 for deputy-1); the demo's 3e-9
+                                     # left deputy-1's filter overconfident (NEES 7768 over the last half)
   p0_pos_m: 10
   p0_vel_mps: 0.05
   rereference_inflation: 4
@@ -92,7 +93,7 @@ ground:
   decision_period_steps: 60
   keep_out_m: 50
   restart: on-failure
-  fuel_balancing: auto      # PCO: formation rotation at the book's alpha-dot
+  fuel_balancing: none      # no formation rotation: the Delta-v is keeping alone, so the twins compare
 
 lockstep:
   member_timeout_s: 10
