@@ -10,7 +10,13 @@
 #   mean along-track 0 (the shadow is symmetric about the anti-Sun line), so no secular da; the periodic
 #   da(u) = (2 df/n^2)(g(u) - g(u0)), g = 1 - cos u (sunlit), 1 + cos(phi) (shadow), has a mean offset set by the
 #   start u0 = 23 deg, which drifts at -(3/2) n <da>.
-#   tests/unit/services/world/srp_differential_test.cpp checks the truth's drift against this.
+#   tests/unit/services/world/srp_differential_test.cpp checks the truth's drift against this (open loop, six
+#   orbits: deputy-1 -5.04e-4 m/s = -43.5 m/day against -5.10e-4 estimated; start at u0 = 83 deg: +2.02e-4
+#   against +2.03e-4, the eclipse part).
+# Closed loop (ffsim run, six orbits, seed 1), Delta-v with SRP vs the twin: deputy-1 30.17 vs 30.05 mm/s,
+#   deputy-2 21.18 vs 20.19, deputy-3 18.21 vs 18.63. The keeping pays little measurable extra: the delta-e
+#   correction (na/2)*de ~ 3.1 df/n ~ 0.9 mm/s per orbit for deputy-1 adds to the keeping burns (~5 mm/s per
+#   orbit) in the L2 sum, where a component across them counts only to second order (not verified).
 name: srp-differential
 epoch_utc: "2025-01-01T00:00:00Z"
 dt_s: 1
