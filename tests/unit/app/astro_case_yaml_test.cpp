@@ -238,11 +238,11 @@ TEST(AstroCaseYaml, NewForceKeysOffByDefaultAndRead) {
   EXPECT_FALSE(r->truth.moon_third_body);
   const auto f0 = astro::compare::truth_force_config(*r, r->chief);
   EXPECT_FALSE(f0.srp || f0.sun_gravity || f0.moon_gravity);
-  const std::string on = replace(
-      replace(kGood, "  drag: none",
-              "  drag: none\n  srp: true\n  shadow: cylindrical\n  cr_area_over_mass_m2pkg: 0.02\n"
-              "  sun_third_body: true\n  moon_third_body: true"),
-      "  - name: d1", "  - name: d1\n    cr_area_over_mass_m2pkg: 0.05");
+  const std::string on =
+      replace(replace(kGood, "  drag: none",
+                      "  drag: none\n  srp: true\n  shadow: cylindrical\n  cr_area_over_mass_m2pkg: 0.02\n"
+                      "  sun_third_body: true\n  moon_third_body: true"),
+              "  - name: d1", "  - name: d1\n    cr_area_over_mass_m2pkg: 0.05");
   r = parse_compare_case(on, "case.yaml");
   ASSERT_TRUE(r.has_value()) << r.error().message;
   const auto fc = astro::compare::truth_force_config(*r, r->chief);
