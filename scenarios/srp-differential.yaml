@@ -17,6 +17,8 @@
 #   deputy-2 21.18 vs 20.19, deputy-3 18.21 vs 18.63. The keeping pays little measurable extra: the delta-e
 #   correction (na/2)*de ~ 3.1 df/n ~ 0.9 mm/s per orbit for deputy-1 adds to the keeping burns (~5 mm/s per
 #   orbit) in the L2 sum, where a component across them counts only to second order (not verified).
+#   With deputy-1's srp_area_m2 = 10 (C_R*A/m 0.2) over three orbits: L2 16.13 vs 15.18 mm/s, L1 23.15 vs
+#   18.96, formation error RMS 14.5 vs 7.5 m (tests/integration/srp_differential_run_test.cpp).
 name: srp-differential
 epoch_utc: "2025-01-01T00:00:00Z"
 dt_s: 1
