@@ -12,6 +12,7 @@
 #include <string>
 
 #include "app/astro_case_yaml.hpp"
+#include "app/astro_forces.hpp"
 #include "app/validate/astro_reid_drag_case.hpp"
 
 namespace ffsim {
@@ -127,11 +128,38 @@ void cw_two_body() {
   }
 }
 
+// README: "[MontenbruckGill2000] Fig. 3.1 orders of magnitude" at the demo orbit with every truth force on. The
+// figure is a log-scale plot: each term is checked against the band read off it (a factor ~3 either side) and
+// against the figure's ordering at ~500 km (two-body > J2 > J3-J6 > Moon > Sun > SRP at C_R·A/m = 0.015).
+void demo_orbit_forces() {
+  auto c = cli::load_compare_case(cases_dir() + "/demo-orbit-forces.yaml");
+  if (!c) throw std::runtime_error("demo-orbit-forces.yaml: " + c.error().message);
+  const auto r = cli::force_magnitudes(*c);
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  std::map<std::string, double> mean;
+  for (const auto& f : r->rows) {
+    EXPECT_TRUE(f.on) << f.name;
+    mean[f.name] = f.orbit_mean_mps2;
+  }
+  EXPECT_NEAR(mean["two-body"], 8.4, 0.1);
+  EXPECT_GT(mean["J2"], 5e-3);
+  EXPECT_LT(mean["J2"], 4e-2);
+  EXPECT_GT(mean["Moon"], 3e-7);
+  EXPECT_LT(mean["Moon"], 3e-6);
+  EXPECT_GT(mean["Sun"], 1e-7);
+  EXPECT_LT(mean["Sun"], 1e-6);
+  EXPECT_GT(mean["two-body"], mean["J2"]);
+  EXPECT_GT(mean["J2"], mean["J3-J6"]);
+  EXPECT_GT(mean["J3-J6"], mean["Moon"]);
+  EXPECT_GT(mean["Moon"], mean["Sun"]);
+  EXPECT_GT(mean["Sun"], mean["SRP"]);
+}
+
 TEST(ShippedCases, EachMeetsItsReadmeClaim) {
   const std::map<std::string, void (*)()> claims = {
       {"vadali-ex73-pco-j2.yaml", vadali_ex73},     {"ga-table71-eccentric.yaml", ga_table71},
       {"reid-tecsas-300km-drag.yaml", reid_tecsas}, {"near-circular-800km-j2.yaml", near_circular},
-      {"cw-pco-two-body.yaml", cw_two_body},
+      {"cw-pco-two-body.yaml", cw_two_body},        {"demo-orbit-forces.yaml", demo_orbit_forces},
   };
   int seen = 0;
   for (const auto& e : std::filesystem::directory_iterator(cases_dir())) {
