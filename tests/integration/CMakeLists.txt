@@ -19,6 +19,7 @@ add_dependencies(console_live_test ffsim ffsim-world ffsim-ground ffsim-spacecra
 # The CPU-heavy end-to-end runs take turns (a starved ground lags its decision barrier past the member timeout).
 set_tests_properties(run_test PROPERTIES RESOURCE_LOCK ffsim_full_speed_runs)
 # scenarios/srp-differential.yaml closed loop against its SRP-free twin: the control pays for differential SRP.
-ffsim_add_dds_test(srp_differential_run_test SOURCES srp_differential_run_test.cpp DEPS ffsim_archive TIMEOUT 1500)
+ffsim_add_dds_test(srp_differential_run_test SOURCES srp_differential_run_test.cpp DEPS ffsim_archive TIMEOUT 1500
+                   LABEL validation)
 add_dependencies(srp_differential_run_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)
 set_tests_properties(srp_differential_run_test PROPERTIES RESOURCE_LOCK ffsim_full_speed_runs)
