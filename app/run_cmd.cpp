@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -29,6 +30,7 @@
 #include "app/cli.hpp"
 #include "app/run_summary.hpp"
 #include "base/error.hpp"
+#include "ground/archive/archive.hpp"
 #include "services/scenario/scenario.hpp"
 
 namespace ffsim::cli {
@@ -223,6 +225,7 @@ int run(const RunOptions& o) {
   std::chrono::steady_clock::time_point ground_restart_at{};
   std::vector<int> ground_failures;  // exit codes of the grounds that were restarted
   std::chrono::steady_clock::time_point terminated_at{};
+  std::optional<std::uint64_t> last_progress_step;  // the last step the world reported done
   // SIGTERM to every member still running; one that has not exited 5 s later is SIGKILLed (a process can hang
   // inside Fast DDS's participant teardown, seen after a peer vanished mid-run), so `ffsim run` always ends.
   const auto terminate_all = [&] {
@@ -268,8 +271,9 @@ int run(const RunOptions& o) {
               const auto j = nlohmann::json::parse(line);
               const double wall =
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-              progress_line(tty, j["step"].get<std::uint64_t>(), j["steps"].get<std::uint64_t>(),
-                            j["t"].get<double>(), wall, s.dt_s);
+              last_progress_step = j["step"].get<std::uint64_t>();
+              progress_line(tty, *last_progress_step, j["steps"].get<std::uint64_t>(), j["t"].get<double>(),
+                            wall, s.dt_s);
             } catch (const nlohmann::json::exception&) {
             }
           }
@@ -282,7 +286,28 @@ int run(const RunOptions& o) {
       if (c.exited) continue;
       if (::waitpid(c.pid, &c.status, WNOHANG) == c.pid) {
         c.exited = true;
-        if (&c == &world) world_done = std::chrono::steady_clock::now();
+        if (&c == &world) {
+          world_done = std::chrono::steady_clock::now();
+          const bool ok = WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0;
+          if (!ok) {
+            // Said first (issue 15): the members still waiting for its next step can only be stopped now.
+            std::string archived = "none";
+            try {
+              if (fs::exists(archive))
+                if (const auto a = last_world_step(archive)) archived = std::to_string(*a);
+            } catch (const std::exception& e) {
+              archived = fmt::format("unreadable ({})", e.what());
+            }
+            spdlog::error(
+                "the world (pid {}) {} after step {}; the archive's last world step is {}: stopping the run",
+                c.pid,
+                WIFSIGNALED(c.status)
+                    ? fmt::format("died of signal {} ({})", WTERMSIG(c.status), strsignal(WTERMSIG(c.status)))
+                    : fmt::format("failed with exit {}", WEXITSTATUS(c.status)),
+                last_progress_step ? std::to_string(*last_progress_step) : std::string("none"), archived);
+            if (!terminated) terminate_all();
+          }
+        }
         const bool failed_ground = c.name == "ground" && !(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0);
         if (failed_ground && !world.exited && !terminated && ground_restarts == 0 &&
             s.ground.restart == scenario::RestartPolicy::on_failure) {
@@ -345,23 +370,64 @@ int run(const RunOptions& o) {
   run_json["exit_codes"] = exits;
   if (!ground_failures.empty()) run_json["ground_failures"] = ground_failures;
   run_json["wall_s"] = wall_s;
+
+  // The steps the world completed (its last progress line, or the archive's last StepStatus), and what of them
+  // the archive lacks (issue 15: nothing lost silently): a line per source, run.json "lost", an archived event.
+  std::int64_t completed = last_progress_step ? static_cast<std::int64_t>(*last_progress_step) + 1 : 0;
+  std::vector<SourceLoss> losses;
+  if (fs::exists(archive)) {
+    try {
+      if (const auto a = last_world_step(archive)) completed = std::max(completed, *a + 1);
+      losses = find_losses(s, archive, completed);
+    } catch (const std::exception& e) {
+      failed = true;
+      spdlog::error("archive {} unreadable after the run: {}", archive, e.what());
+      run_json["archive_error"] = e.what();
+    }
+  } else {
+    failed = true;
+    spdlog::error("no archive at {}", archive);
+  }
+  run_json["steps_completed"] = completed;
+  if (!losses.empty()) {
+    failed = true;
+    run_json["lost"] = nlohmann::ordered_json::parse(losses_json(losses));
+    std::string text = format_losses(losses);
+    for (std::size_t at = 0, nl; (nl = text.find('\n', at)) != std::string::npos; at = nl + 1)
+      spdlog::error("{}", text.substr(at, nl - at));
+    try {
+      ground::Archive a(archive);
+      for (const auto& l : losses) {
+        std::string detail = format_losses({l});
+        detail.pop_back();
+        a.insert(ground::ArchiveEvent{static_cast<std::uint64_t>(l.first_step),
+                                      static_cast<double>(l.first_step) * s.dt_s, "run", "samples_lost",
+                                      detail.substr(std::string("LOST: ").size())});
+      }
+      a.close();
+    } catch (const std::exception& e) {
+      spdlog::error("the losses could not be archived as events: {}", e.what());
+    }
+  }
   std::ofstream(dir / "run.json") << run_json.dump(2) << '\n';
 
-  if (fs::exists(archive)) {
+  if (fs::exists(archive) && !run_json.contains("archive_error")) {
     const auto rows = summarize_run(s, archive);
     if (o.json) {
       nlohmann::ordered_json j;
       j["run"] = id;
       j["archive"] = archive;
       j["wall_s"] = wall_s;
-      j["steps"] = s.steps();
+      j["steps"] = completed;
       j["spacecraft"] = nlohmann::ordered_json::parse(summary_json(rows));
+      j["lost"] = nlohmann::ordered_json::parse(losses_json(losses));
       std::printf("%s\n", j.dump().c_str());
     } else {
-      std::printf("%s", format_summary_table(rows).c_str());
-      std::printf("archive: %s\nrun: %s (%.1f s wall, %llu steps, real-time factor %.1f)\n", archive.c_str(),
-                  (dir / "run.json").c_str(), wall_s, static_cast<unsigned long long>(s.steps()),
-                  wall_s > 0 ? s.duration_s / wall_s : 0.0);
+      std::printf("%s%s", format_summary_table(rows).c_str(), format_losses(losses).c_str());
+      std::printf("archive: %s\nrun: %s (%.1f s wall, %lld of %llu steps, real-time factor %.1f)\n",
+                  archive.c_str(), (dir / "run.json").c_str(), wall_s, static_cast<long long>(completed),
+                  static_cast<unsigned long long>(s.steps()),
+                  wall_s > 0 ? static_cast<double>(completed) * s.dt_s / wall_s : 0.0);
     }
   }
   ::close(lock_fd);

@@ -1,5 +1,6 @@
 #include "app/run_summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -207,6 +208,107 @@ std::vector<SpacecraftSummary> summarize_run(const scenario::Scenario& s, const 
     out.push_back(row);
   }
   return out;
+}
+
+StepGaps step_gaps(std::vector<std::int64_t> present, std::int64_t expected) {
+  std::sort(present.begin(), present.end());
+  present.erase(std::unique(present.begin(), present.end()), present.end());
+  StepGaps g;
+  std::int64_t next = 0;                                      // the lowest step not yet accounted for
+  const auto gap = [&](std::int64_t from, std::int64_t to) {  // [from, to)
+    if (to <= from) return;
+    if (g.count == 0) g.first = from;
+    g.last = to - 1;
+    g.count += to - from;
+  };
+  for (const auto step : present) {
+    if (step < 0 || step >= expected) continue;
+    gap(next, step);
+    next = step + 1;
+  }
+  gap(next, expected);
+  return g;
+}
+
+std::vector<SourceLoss> find_losses(const scenario::Scenario& s, const std::string& archive_path,
+                                    std::int64_t completed_steps) {
+  ground::Archive archive(archive_path, {ground::Archive::Mode::read_only});
+  const auto steps_of = [&](const std::string& sql) {
+    std::vector<std::int64_t> out;
+    for (const auto& r : archive.query(sql, 0).rows) out.push_back(std::stoll(r[0]));
+    return out;
+  };
+  // A dropped spacecraft (event member_dropped, detail "sc=<id> reason=…") has rows up to its drop step.
+  std::map<std::uint32_t, std::int64_t> dropped_at;
+  for (const auto& r :
+       archive.query("SELECT step, detail FROM event WHERE kind = 'member_dropped'", 0).rows) {
+    if (!r[1].starts_with("sc=")) continue;
+    const auto id = static_cast<std::uint32_t>(std::stoul(r[1].substr(3)));
+    const std::int64_t step = std::stoll(r[0]);
+    const auto [it, fresh] = dropped_at.try_emplace(id, step);
+    if (!fresh) it->second = std::min(it->second, step);
+  }
+  std::vector<SourceLoss> out;
+  const auto check = [&](const std::string& source, std::int64_t expected,
+                         const std::vector<std::pair<std::string, std::string>>& tables) {
+    SourceLoss loss{source, {}, 0, 0};
+    StepGaps all;
+    for (const auto& [name, sql] : tables) {
+      const auto g = step_gaps(steps_of(sql), expected);
+      if (g.count == 0) continue;
+      loss.missing.emplace_back(name, g.count);
+      all.first = all.count == 0 ? g.first : std::min(all.first, g.first);
+      all.last = all.count == 0 ? g.last : std::max(all.last, g.last);
+      all.count += g.count;
+    }
+    if (all.count == 0) return;
+    loss.first_step = all.first;
+    loss.last_step = all.last;
+    out.push_back(std::move(loss));
+  };
+  for (const auto& sc : s.spacecraft) {
+    std::int64_t expected = completed_steps;
+    if (const auto it = dropped_at.find(sc.sc_id); it != dropped_at.end())
+      expected = std::min(expected, it->second);
+    const auto where = fmt::format(" WHERE sc_id = {}", sc.sc_id);
+    check(fmt::format("sc {}", sc.sc_id), expected,
+          {{"housekeeping", "SELECT step FROM housekeeping" + where},
+           {"nav", "SELECT step FROM nav_state" + where},
+           {"truth", "SELECT step FROM truth_state" + where}});
+  }
+  check("world", completed_steps, {{"step_status", "SELECT step FROM step_status"}});
+  return out;
+}
+
+std::string format_losses(const std::vector<SourceLoss>& losses) {
+  std::string t;
+  for (const auto& l : losses) {
+    std::string what;
+    for (const auto& [table, n] : l.missing)
+      what += fmt::format("{}{} {}", what.empty() ? "" : ", ", n, table);
+    t += fmt::format("LOST: {} samples of {} (steps {}..{})\n", what, l.source, l.first_step, l.last_step);
+  }
+  return t;
+}
+
+std::string losses_json(const std::vector<SourceLoss>& losses) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const auto& l : losses) {
+    nlohmann::ordered_json x;
+    x["source"] = l.source;
+    for (const auto& [table, n] : l.missing) x["missing"][table] = n;
+    x["first_step"] = l.first_step;
+    x["last_step"] = l.last_step;
+    a.push_back(x);
+  }
+  return a.dump();
+}
+
+std::optional<std::int64_t> last_world_step(const std::string& archive_path) {
+  ground::Archive archive(archive_path, {ground::Archive::Mode::read_only});
+  const auto q = archive.query("SELECT MAX(step) FROM step_status", 0);
+  if (q.rows.empty() || q.rows[0][0] == "NULL") return std::nullopt;
+  return std::stoll(q.rows[0][0]);
 }
 
 std::string format_summary_table(const std::vector<SpacecraftSummary>& rows) {

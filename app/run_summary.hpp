@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "services/scenario/scenario.hpp"
@@ -46,6 +47,27 @@ struct SpacecraftSummary {
 struct SummaryOptions {
   double window_from_fraction = 0.5;  // navigation window: the last half of the run by default
 };
+
+// Samples of one source the archive lacks (issue 15: nothing lost silently): per table the steps of
+// 0..expected−1 without a row; a spacecraft dropped at step d is expected up to d − 1 only.
+struct SourceLoss {
+  std::string source;                                         // "sc 2", or "world"
+  std::vector<std::pair<std::string, std::int64_t>> missing;  // (table, rows missing), tables with a loss
+  std::int64_t first_step = 0, last_step = 0;                 // the missing steps span first..last
+};
+struct StepGaps {
+  std::int64_t count = 0, first = 0, last = 0;
+};
+// The steps of 0..expected−1 absent from `present` (any order, duplicates ignored).
+StepGaps step_gaps(std::vector<std::int64_t> present, std::int64_t expected);
+// Every source's losses over steps 0..completed_steps−1 (empty: the archive is whole).
+std::vector<SourceLoss> find_losses(const scenario::Scenario& scenario, const std::string& archive_path,
+                                    std::int64_t completed_steps);
+// "LOST: 10 housekeeping, 10 nav, 10 truth samples of sc 2 (steps 300..309)", one line per source.
+std::string format_losses(const std::vector<SourceLoss>& losses);
+std::string losses_json(const std::vector<SourceLoss>& losses);  // one JSON array
+// The world's last step in the archive (MAX(step_status.step)), if any.
+std::optional<std::int64_t> last_world_step(const std::string& archive_path);
 
 std::vector<SpacecraftSummary> summarize_run(const scenario::Scenario& scenario,
                                              const std::string& archive_path,

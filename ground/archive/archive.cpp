@@ -1,6 +1,7 @@
 #include "ground/archive/archive.hpp"
 
 #include <fmt/core.h>
+#include <spdlog/spdlog.h>
 #include <sqlite3.h>
 
 #include <algorithm>
@@ -292,17 +293,43 @@ Archive::Archive(const std::string& path, Options options)
 }
 
 Archive::~Archive() {
-  if (in_batch_) {
+  // The last resort: the owner should have called close(), which reports a failed commit.
+  if (db_ && in_batch_) {
+    const std::size_t rows = pending_rows_;
     try {
       commit_batch();
-    } catch (...) {  // the rows of this batch are lost; SQLite rolls the transaction back on close
+    } catch (const std::exception& e) {  // SQLite rolls the transaction back on close: the rows are lost
+      spdlog::error("archive {}: closed without close(): the last batch ({} rows) was not committed: {}",
+                    path_, rows, e.what());
     }
   }
+  release();
+}
+
+void Archive::close() {
+  if (!db_) return;
+  if (!read_only()) {
+    const std::size_t rows = pending_rows_;
+    try {
+      commit_batch();
+    } catch (const std::exception& e) {
+      release();  // rolls the open transaction back
+      throw archive::SqliteError(
+          fmt::format("{}: the last batch ({} rows) was not committed: {}", path_, rows, e.what()));
+    }
+  }
+  release();
+}
+
+void Archive::release() {
+  if (!db_) return;
   inserts_.clear();
   run_info_stmt_.reset();
   ack_stmt_.reset();
   watermark_stmt_.reset();
   sqlite3_close_v2(db_);
+  db_ = nullptr;
+  in_batch_ = false;
 }
 
 void Archive::fail(const std::string& what, const std::string& sql) const {

@@ -81,7 +81,9 @@ class Archive {
   // watermarks committed before. read_only opens with SQLITE_OPEN_READONLY and requires an ffsim archive.
   explicit Archive(const std::string& path);
   Archive(const std::string& path, Options options);
-  ~Archive();  // commits an open batch (errors swallowed: a destructor cannot report them)
+  // Commits an open batch; close() is the way to learn that it failed: the destructor can only log an error
+  // with the number of rows lost.
+  ~Archive();
   Archive(const Archive&) = delete;
   Archive& operator=(const Archive&) = delete;
 
@@ -108,6 +110,9 @@ class Archive {
   // moved since the previous commit() call (automatic batch commits included).
   std::vector<Watermark> commit();
   std::size_t pending_rows() const { return pending_rows_; }
+  // Commits the open batch and closes the file; throws SqliteError (naming the rows lost) when the commit
+  // fails. Afterwards only the destructor may be called.
+  void close();
 
   // --- watermarks (committed data only) ---
   std::optional<std::uint64_t> committed_step(std::uint32_t source) const;
@@ -149,6 +154,7 @@ class Archive {
   void begin_if_needed();
   void row_written();
   void commit_batch();
+  void release();  // finalizes the statements and closes the handle (idempotent)
   [[noreturn]] void fail(const std::string& what, const std::string& sql) const;
   Stmt& stmt(std::size_t table);
 

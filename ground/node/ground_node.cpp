@@ -31,6 +31,7 @@ using Clock = std::chrono::steady_clock;
 using Sample = std::variant<ffsim::Housekeeping, ffsim::NavState, ffsim::TruthFrame, ffsim::ManeuverReport,
                             ffsim::StepStatus, ffsim::CommandAck>;
 constexpr auto kAckWait = std::chrono::milliseconds(2000);
+constexpr auto kIdleCommit = std::chrono::milliseconds(250);
 
 // Samples from the middleware threads to the archive thread (SQLite is used from one thread). Only samples
 // the loop must act on at once wake it (a StepStatus, a decision step's telemetry, a full batch); the rest
@@ -290,6 +291,21 @@ class Ledger {
         if (const auto it = m->find(id); it == m->end() || it->second < summary_.last_step) return false;
     return true;
   }
+  // What tail_complete() misses: per live spacecraft and table, the steps not received.
+  std::string tail_missing() const {
+    std::string out;
+    for (auto id : final_live_) {
+      for (const auto& [name, m] : {std::pair{"housekeeping", &last_hk_}, std::pair{"nav", &last_nav_},
+                                    std::pair{"truth", &last_truth_}}) {
+        const auto it = m->find(id);
+        if (it != m->end() && it->second >= summary_.last_step) continue;
+        const std::uint64_t from = it == m->end() ? 0 : it->second + 1;
+        out += fmt::format("{}sc {} {} steps {}..{}", out.empty() ? "" : "; ", id, name, from,
+                           summary_.last_step);
+      }
+    }
+    return out;
+  }
   bool world_deterministic() const { return world_deterministic_; }
 
  private:
@@ -533,6 +549,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   if (o.resume && period > 0) next_decision = bus::ground_readmission_step(resume_step, period);
   if (period > 0) rx.decision_due = next_decision;
   std::uint64_t last_commit_step = 0;
+  auto last_commit_at = Clock::now();
   const auto publish_watermarks = [&](const std::vector<Watermark>& moved) {
     for (const auto& w : moved) {
       ffsim::ArchiveWatermark m;
@@ -565,6 +582,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
       ffsim::GroundStep gs;
       gs.step(next_decision);
       gs.ground_session(session);
+      gs.bound_fired(!ground_in_time);
       ep.ground_step.write(gs);
       spdlog::debug("ground step k={}", next_decision);
       next_decision += period;
@@ -573,9 +591,14 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
     }
     if (period == 0)  // no decision steps: nothing can be carried out
       answer_undecided(ep, rx.take_requests(), GroundCore::Undecided::no_decision_steps);
-    if (summary.last_step >= last_commit_step + s.recorder.commit_period_steps) {
+    // Every commit_period_steps of the world's steps; and, with rows pending, every 0.25 s of wall time: a
+    // world holding its next step for our watermark (back-pressure, DESIGN §4) sends no StepStatus while a
+    // replay comes in. Commit times do not change what the tables hold.
+    const bool idle_rows = archive.pending_rows() > 0 && Clock::now() - last_commit_at > kIdleCommit;
+    if (summary.last_step >= last_commit_step + s.recorder.commit_period_steps || idle_rows) {
       publish_watermarks(archive.commit());
       last_commit_step = summary.last_step;
+      last_commit_at = Clock::now();
     }
   }
   // The final StepStatus can overtake telemetry still queued behind a lagging writer: drain until the tail of
@@ -585,7 +608,9 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
     drain(std::chrono::milliseconds(50));
   }
   if (summary.final_step_seen && !ledger.tail_complete()) {
-    spdlog::warn("archive tail incomplete at the end of the run");
+    summary.tail_missing = ledger.tail_missing();
+    spdlog::error("archive tail incomplete at the end of the run after {} s: missing {}",
+                  s.lockstep.member_timeout_s, summary.tail_missing);
     ground_in_time = false;
   }
   answer_undecided(ep, rx.take_requests(), GroundCore::Undecided::run_ended);
@@ -600,10 +625,10 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
     archive.set_run_info("deterministic", "0");
   }
   archive.set_run_info("wall_end", utc_now());
-  archive.commit();
+  archive.close();  // throws when the last commit fails (the node exits 1)
   if (rx.foreign > 0) spdlog::warn("foreign samples rejected count={}", rx.foreign.load());
   // The archive is committed: only the DDS teardown is left, which main bounds (base/teardown_deadline.hpp).
-  if (o.on_loop_end) o.on_loop_end(summary.final_step_seen ? 0 : 1);
+  if (o.on_loop_end) o.on_loop_end(summary.complete() ? 0 : 1);
   return summary;
 }
 

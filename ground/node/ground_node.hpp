@@ -39,6 +39,9 @@ struct GroundNodeOptions {
 struct GroundRunSummary {
   std::uint64_t last_step = 0;
   bool final_step_seen = false;
+  std::string tail_missing;  // what of the run's last step never arrived (empty: the tail is complete)
+  // The run ended and the archive holds its tail: the ground exits 0.
+  bool complete() const { return final_step_seen && tail_missing.empty(); }
 };
 
 GroundRunSummary run_ground(const scenario::Scenario& scenario, const GroundNodeOptions& options,

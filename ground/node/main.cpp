@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
         try {
           const auto summary = ffsim::ground::run_ground(*scenario, o, stop);
           spdlog::info("ground done last_step={} final={}", summary.last_step, summary.final_step_seen);
-          return summary.final_step_seen ? 0 : 1;
+          return summary.complete() ? 0 : 1;
         } catch (const ffsim::RuntimeError& e) {
           spdlog::error("{}", e.what());
           return 1;

@@ -5,7 +5,8 @@
 //   PlaybackSource source(participant, my_source_id);
 //   PlaybackChannel<ffsim::Housekeeping> hk(participant, topic::playback_housekeeping, max_steps);
 //   ... each step: hk.keep(sample, k); ...; source.service(hk, nav, ...);
-//   ... before leaving: source.finish(deadline, hk, nav, ...);
+//   ... before leaving: source.finish(deadline, hk, nav, ...); source.settle(deadline, hk, nav, ...);
+//   then hk.unarchived() is what the archive will never hold (DESIGN §6: the source exits 1 naming it).
 // Not thread-safe: the lockstep thread owns the channels; the watermark arrives on a middleware thread.
 #include <atomic>
 #include <chrono>
@@ -32,6 +33,9 @@ class PlaybackChannel {
 
   void keep(const T& sample, std::uint64_t step) { kept_.keep(sample, step); }
   void committed(std::uint64_t step) { kept_.committed(step > margin_ ? step - margin_ : 0); }
+  // At the end of the run, after our writer was acknowledged: the margin is no longer needed.
+  void committed_final(std::uint64_t step) { kept_.committed(step); }
+  LostSamples unarchived() const { return kept_.unarchived(); }
   bool matched() const { return writer_.matched() > 0; }
   void start_replay() { kept_.start_replay(); }
   bool replaying() const { return kept_.replaying(); }
@@ -64,6 +68,7 @@ class PlaybackSource {
                   if (w.ground_session() > session_) session_ = w.ground_session();
                 }) {}
 
+  std::uint64_t committed() const { return committed_.load(); }
   // Between steps: trim every channel to the watermark; for a new session, once every channel is matched,
   // replay all each keeps; then one chunk per channel.
   template <class... Channel>
@@ -81,6 +86,17 @@ class PlaybackSource {
   void finish(std::chrono::steady_clock::time_point until, Channel&... channels) {
     while ((channels.replaying() || ...) && std::chrono::steady_clock::now() < until) {
       service(channels...);
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
+  // The end of the run: until the ground's watermark covers everything kept (its last commit), or `until`.
+  // Whatever a channel still keeps afterwards is not in the archive (its unarchived()).
+  template <class... Channel>
+  void settle(std::chrono::steady_clock::time_point until, Channel&... channels) {
+    for (;;) {
+      service(channels...);
+      if (const auto c = committed_.load(); c != kNothingCommitted) (channels.committed_final(c), ...);
+      if (((channels.size() == 0) && ...) || std::chrono::steady_clock::now() >= until) return;
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
   }

@@ -2,10 +2,12 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 #include <utility>
 
@@ -21,6 +23,7 @@
 namespace ffsim::fsw {
 namespace {
 using Clock = std::chrono::steady_clock;
+constexpr auto kSlice = std::chrono::milliseconds(5);  // the frame wait, between two services of the replay
 
 Clock::duration seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
@@ -235,11 +238,19 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
   } end{o};
 
   std::uint64_t k = 0;
+  bool bound_fired = false;                 // a wall-clock bound of ours fired (a peer's data missing)
   std::optional<ffsim::NavState> last_nav;  // chief_only: our NavState(k − 1), republished if we become chief
   for (; k < cfg.steps && !stop; ++k) {
     const std::uint32_t self_id[] = {self};
-    auto got_frame = inbox.frames.wait_for_all(self_id, k, Clock::now() + 3 * member_timeout,
+    // The world may hold step k for the archive (back-pressure, DESIGN §4): meanwhile our replay goes on.
+    const auto frame_deadline = Clock::now() + 3 * member_timeout;
+    auto got_frame = inbox.frames.wait_for_all(self_id, k, std::min(frame_deadline, Clock::now() + kSlice),
                                                [&](std::uint32_t) { return inbox.dropped.load(); });
+    while (got_frame.samples.empty() && !inbox.dropped && !stop && Clock::now() < frame_deadline) {
+      ep.playback.service(ep.playback_hk, ep.playback_nav, ep.playback_maneuver);
+      got_frame = inbox.frames.wait_for_all(self_id, k, std::min(frame_deadline, Clock::now() + kSlice),
+                                            [&](std::uint32_t) { return inbox.dropped.load(); });
+    }
     if (got_frame.samples.empty()) {
       if (inbox.dropped) break;
       spdlog::error("no SensorFrame k={} within {} s: the world is gone", k, 3 * cfg.member_timeout_s);
@@ -264,8 +275,16 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     if (k > 0) {
       const auto wait_for = core.peers_to_wait_for(frame.live_ids(), chief_id);
       const auto got = inbox.navs.wait_for_all(wait_for, k - 1, Clock::now() + member_timeout);
-      if (!got.missing.empty())
-        spdlog::warn("peer data of k={} missing from {} peers", k - 1, got.missing.size());
+      if (!got.missing.empty()) {
+        // A wall-clock bound fired: we go on with partial data, and the run is no longer deterministic (the
+        // world learns it from our Actuation, DESIGN §4).
+        std::string who;
+        for (const auto id : got.missing) who += (who.empty() ? "" : ", ") + std::to_string(id);
+        spdlog::warn(
+            "peer data of k={} missing from sc {} after {} s: going on without it (not deterministic)", k - 1,
+            who, cfg.member_timeout_s);
+        bound_fired = true;
+      }
       for (const auto& [id, n] : got.samples) reports.push_back(wire::from_wire(n));
       inbox.navs.drop_before(k - 1);
     }
@@ -300,7 +319,9 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
       ep.maneuver.write(m);
       ep.playback_maneuver.keep(m, k);
     }
-    ep.actuation.write(wire::actuation(*out, stamp));  // last: it ends our step
+    ffsim::Actuation act = wire::actuation(*out, stamp);
+    act.bound_fired(bound_fired);
+    ep.actuation.write(act);  // last: it ends our step
     ep.playback.service(ep.playback_hk, ep.playback_nav, ep.playback_maneuver);
     inbox.frames.drop_before(k + 1);
     if (inbox.dropped) break;
@@ -311,10 +332,28 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
   }
   // A replay still going on when the run ends is finished first (bounded).
   ep.playback.finish(Clock::now() + member_timeout, ep.playback_hk, ep.playback_nav, ep.playback_maneuver);
-  if (!ep.acknowledged(std::chrono::duration_cast<std::chrono::milliseconds>(member_timeout)))
-    spdlog::warn("telemetry not acknowledged by every reader before exit");
+  bool delivered = true;
+  if (!ep.acknowledged(std::chrono::duration_cast<std::chrono::milliseconds>(member_timeout))) {
+    spdlog::error("sc {}: final samples (up to step {}) not acknowledged by every reader within {} s", self,
+                  k == 0 ? 0 : k - 1, cfg.member_timeout_s);
+    delivered = false;
+  }
+  // Honest end (DESIGN §6): what the ground's last watermark does not cover is not in the archive.
+  if (o.expect_ground) {
+    ep.playback.settle(Clock::now() + member_timeout, ep.playback_hk, ep.playback_nav, ep.playback_maneuver);
+    for (const auto& [name, lost] : {std::pair{"housekeeping", ep.playback_hk.unarchived()},
+                                     std::pair{"nav", ep.playback_nav.unarchived()},
+                                     std::pair{"maneuver", ep.playback_maneuver.unarchived()}}) {
+      if (lost.count == 0) continue;
+      const auto c = ep.playback.committed();
+      spdlog::error("not archived: {} {} samples of sc {} (steps {}..{}): the ground's watermark stops at {}",
+                    lost.count, name, self, lost.first_step, lost.last_step,
+                    c == bus::kNothingCommitted ? std::string("none") : std::to_string(c));
+      delivered = false;
+    }
+  }
   if (inbox.foreign > 0) spdlog::warn("foreign samples rejected count={}", inbox.foreign.load());
-  return end.code = stop ? 1 : 0;
+  return end.code = stop || !delivered ? 1 : 0;
 }
 
 }  // namespace ffsim::fsw

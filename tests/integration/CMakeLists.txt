@@ -18,3 +18,9 @@ ffsim_add_dds_test(console_live_test SOURCES console_live_test.cpp
 add_dependencies(console_live_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)
 # The CPU-heavy end-to-end runs take turns (a starved ground lags its decision barrier past the member timeout).
 set_tests_properties(run_test PROPERTIES RESOURCE_LOCK ffsim_full_speed_runs)
+# Nothing lost, nothing hidden (issue 15): the ground SIGKILLed in a full-speed run loses no row (back-pressure);
+# the archive's file system full is a non-zero exit and run.json says what is missing.
+ffsim_add_dds_test(lossless_test SOURCES lossless_test.cpp
+  DEPS ffsim_archive nlohmann_json::nlohmann_json TIMEOUT 900)
+add_dependencies(lossless_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)
+set_tests_properties(lossless_test PROPERTIES RESOURCE_LOCK ffsim_full_speed_runs)

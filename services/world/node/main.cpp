@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
           const auto summary = ffsim::world::run_world(*scenario, o, stop);
           spdlog::info("world done steps={} deterministic={} dropped={}", summary.steps_done,
                        summary.deterministic, summary.dropped.size());
-          return stop ? 1 : 0;
+          return stop || !summary.delivered ? 1 : 0;
         } catch (const ffsim::RuntimeError& e) {
           spdlog::error("{}", e.what());
           return 1;

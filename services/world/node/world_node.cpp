@@ -12,6 +12,7 @@
 #include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
+#include "services/bus/backpressure.hpp"
 #include "services/bus/endpoint.hpp"
 #include "services/bus/error.hpp"
 #include "services/bus/playback.hpp"
@@ -126,6 +127,10 @@ struct Endpoints {
         playback(participant, ffsim::WORLD_SOURCE_ID),
         playback_truth(participant, bus::topic::playback_truth, s.recorder.max_steps),
         playback_status(participant, bus::topic::playback_step_status, s.recorder.max_steps),
+        watermark_reader(participant, bus::topic::watermark,
+                         [this](const ffsim::ArchiveWatermark& w, const bus::SampleOrigin& origin) {
+                           if (from_ground(origin)) watermarks.put(w.sc_id(), w.committed_step());
+                         }),
         actuation_reader(participant, bus::topic::actuation,
                          [this](const ffsim::Actuation& a, const bus::SampleOrigin& origin) {
                            if (!bus::spoken_by(origin, bus::ParticipantKind::spacecraft, a.sc_id())) {
@@ -182,6 +187,9 @@ struct Endpoints {
   bus::StepBuffer<ffsim::GroundStep> ground_steps;
   Decisions decisions;
   LostMembers lost;
+  // Every source's watermark, for the back-pressure (services/bus/backpressure.hpp).
+  bus::WatermarkBoard watermarks;
+  bus::Reader<ffsim::ArchiveWatermark> watermark_reader;
   bus::Reader<ffsim::Actuation> actuation_reader;
   bus::Reader<ffsim::GroundStep> ground_step_reader;
   bus::Reader<ffsim::ChiefAssignment> chief_reader;
@@ -285,11 +293,72 @@ void ground_barrier(Endpoints& e, Membership& m, const WorldNodeOptions& o, std:
   if (!(period > 0 && k % period == 0 && m.ground_present)) return;
   const auto g = e.ground_steps.wait_for_all(std::vector<std::uint32_t>{0}, k, Clock::now() + member_timeout,
                                              [&](std::uint32_t) { return e.lost.ground(); });
+  if (!g.samples.empty() && g.samples.front().second.bound_fired()) summary.deterministic = false;
   if (!g.missing.empty()) {
     m.ground_present = false;
     if (!e.lost.ground()) summary.deterministic = false;
     spdlog::warn("ground_absent k={}", k);
   }
+}
+
+// Back-pressure (DESIGN §4, §6): before step k, while a source (we, or a live spacecraft) has
+// recorder.max_steps steps past the ground's watermark, step k waits, replaying and trimming what we keep, and
+// repeating the last StepStatus every 0.5 s (a restarted ground joins the run at the StepStatus it hears). It
+// ends when the watermark catches up (every backlog at most half the bound) or the ground is gone for good
+// (no restart: ground.restart never), and fails the run after 2 × lockstep.member_timeout_s without the
+// watermark moving.
+void hold_for_archive(Endpoints& e, const scenario::Scenario& s, const WorldNodeOptions& o,
+                      const Membership& m, std::uint64_t k,
+                      const std::optional<ffsim::StepStatus>& last_status, Clock::duration member_timeout) {
+  if (!o.expect_ground || k == 0) return;
+  std::vector<std::uint32_t> sources{ffsim::WORLD_SOURCE_ID};
+  sources.insert(sources.end(), m.live.begin(), m.live.end());
+  auto full = e.watermarks.first_full(sources, k, s.recorder.max_steps);
+  if (!full) return;
+  const auto describe = [](std::uint32_t source) {
+    return source == ffsim::WORLD_SOURCE_ID ? std::string("world") : fmt::format("sc {}", source);
+  };
+  spdlog::warn(
+      "archive back-pressure k={}: {} has {} steps past the ground's watermark (recorder.max_steps {}): "
+      "holding step {}",
+      k, describe(full->source), full->backlog_steps, s.recorder.max_steps, k);
+  const auto bound = 2 * member_timeout;
+  const auto started = Clock::now();
+  auto progress_at = started, announced_at = started;
+  std::uint64_t watermark = full->committed_step;
+  while (full) {
+    e.playback.service(e.playback_truth, e.playback_status);
+    if (e.lost.ground() && s.ground.restart == scenario::RestartPolicy::never) {
+      spdlog::error(
+          "archive back-pressure k={}: the ground is gone for good (ground.restart never): going on, "
+          "{} keeps {} unarchived steps",
+          k, describe(full->source), full->backlog_steps);
+      return;
+    }
+    const auto now = Clock::now();
+    if (now - progress_at > bound) {
+      throw RuntimeError(fmt::format(
+          "archive back-pressure: {} at step {} has {} steps (from step {}) past the ground's watermark, the "
+          "bound recorder.max_steps is {}, and the watermark has not moved for {:.0f} s (2 × "
+          "lockstep.member_timeout_s): the run fails rather than drop them",
+          describe(full->source), k, full->backlog_steps,
+          full->committed_step == bus::kNothingCommitted ? 0 : full->committed_step + 1, s.recorder.max_steps,
+          std::chrono::duration<double>(bound).count()));
+    }
+    if (last_status && now - announced_at > std::chrono::milliseconds(500)) {
+      e.status.write(*last_status);
+      announced_at = now;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    // Released at half the bound, not one step under it: a hold per step while a replay catches up is noise.
+    full = e.watermarks.first_full(sources, k, std::max<std::uint64_t>(1, s.recorder.max_steps / 2));
+    if (full && full->committed_step != watermark) {
+      watermark = full->committed_step;
+      progress_at = Clock::now();
+    }
+  }
+  spdlog::warn("archive back-pressure k={}: released after {:.1f} s", k,
+               std::chrono::duration<double>(Clock::now() - started).count());
 }
 
 // Calls on_loop_end on every way out of run_world, before the endpoints and the participant go.
@@ -321,7 +390,9 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
   WorldRunSummary summary;
   const auto wall_start = Clock::now();
   const std::uint64_t steps = s.steps();
+  std::optional<ffsim::StepStatus> last_status;
   for (std::uint64_t k = 0; k < steps && !stop; ++k) {
+    hold_for_archive(e, s, o, m, k, last_status, member_timeout);
     const double t = core.t_s();
     if (o.realtime_factor > 0) {
       std::this_thread::sleep_until(wall_start +
@@ -347,7 +418,10 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
     const auto gathered = e.actuations.wait_for_all(m.live, k, Clock::now() + member_timeout,
                                                     [&](std::uint32_t id) { return e.lost.spacecraft(id); });
     std::map<std::uint32_t, ThrustCommand> commands;
-    for (const auto& [id, a] : gathered.samples) commands[id] = wire::from_wire(a);
+    for (const auto& [id, a] : gathered.samples) {
+      commands[id] = wire::from_wire(a);
+      if (a.bound_fired()) summary.deterministic = false;  // a spacecraft's wall-clock bound fired
+    }
     for (auto id : gathered.missing) {
       const bool participant_gone = e.lost.spacecraft(id);
       if (!participant_gone) summary.deterministic = false;  // a wall-clock bound fired
@@ -367,6 +441,7 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
     st.final_step(k + 1 == steps || m.live.empty());
     e.status.write(st);
     e.playback_status.keep(st, k);
+    last_status = st;
     e.playback.service(e.playback_truth, e.playback_status);
     summary.steps_done = k + 1;
     if (o.progress && (k % 10 == 0 || k + 1 == steps)) {
@@ -382,12 +457,33 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
   e.playback.finish(Clock::now() + member_timeout, e.playback_truth, e.playback_status);
   // The final StepStatus and the truth must reach everyone (the ground may lag) before the participant goes.
   const auto ack_timeout = std::chrono::duration_cast<std::chrono::milliseconds>(member_timeout);
-  if (!e.truth.wait_for_acknowledgments(ack_timeout) || !e.status.wait_for_acknowledgments(ack_timeout) ||
-      !e.playback_truth.wait_for_acknowledgments(ack_timeout) ||
-      !e.playback_status.wait_for_acknowledgments(ack_timeout)) {
-    spdlog::warn("truth or step status not acknowledged by every reader before exit");
+  bool delivered = true;
+  for (const auto& [name, acked] :
+       {std::pair{"truth", e.truth.wait_for_acknowledgments(ack_timeout)},
+        std::pair{"step status", e.status.wait_for_acknowledgments(ack_timeout)},
+        std::pair{"playback truth", e.playback_truth.wait_for_acknowledgments(ack_timeout)},
+        std::pair{"playback step status", e.playback_status.wait_for_acknowledgments(ack_timeout)}}) {
+    if (acked) continue;
+    spdlog::error("{} samples not acknowledged by every reader within {} s (last step {})", name,
+                  s.lockstep.member_timeout_s, summary.steps_done == 0 ? 0 : summary.steps_done - 1);
+    delivered = false;
   }
-  end.code = stop ? 1 : 0;
+  // Honest end (DESIGN §6): what the ground's last watermark does not cover is not in the archive.
+  if (o.expect_ground) {
+    e.playback.settle(Clock::now() + member_timeout, e.playback_truth, e.playback_status);
+    for (const auto& [name, lost] : {std::pair{"truth", e.playback_truth.unarchived()},
+                                     std::pair{"step status", e.playback_status.unarchived()}}) {
+      if (lost.count == 0) continue;
+      spdlog::error(
+          "not archived: {} {} samples of the world (steps {}..{}): the ground's watermark stops at {}",
+          lost.count, name, lost.first_step, lost.last_step,
+          e.playback.committed() == bus::kNothingCommitted ? std::string("none")
+                                                           : std::to_string(e.playback.committed()));
+      delivered = false;
+    }
+  }
+  summary.delivered = delivered;
+  end.code = stop || !delivered ? 1 : 0;
   return summary;
 }
 

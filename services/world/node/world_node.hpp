@@ -38,6 +38,8 @@ struct WorldRunSummary {
   std::uint64_t steps_done = 0;
   bool deterministic = true;
   std::set<std::uint32_t> dropped;
+  // Every final sample acknowledged and covered by the ground's last watermark (else the world exits 1).
+  bool delivered = true;
 };
 
 // Runs the whole scenario. Throws bus::Timeout (Ready missing), bus::DdsError, RuntimeError (truth failure).

@@ -3,6 +3,8 @@
 ffsim_add_unit_test(app_astro_case_yaml_test SOURCES astro_case_yaml_test.cpp DEPS ffsim_cli ffsim_validate)
 # How the console finds a run (runs/<id>/run.json: newest, by id or directory).
 ffsim_add_unit_test(app_run_discovery_test SOURCES run_discovery_test.cpp DEPS ffsim_cli)
+# The end-of-run loss check of `ffsim run` (issue 15): missing steps per source and table, on an archive.
+ffsim_add_unit_test(app_run_losses_test SOURCES run_losses_test.cpp DEPS ffsim_cli ffsim_archive)
 add_test(NAME app_astro_compare_bad_case_exit2
          COMMAND sh -c "\"$0\" astro compare \"$1\"; test $? -eq 2" $<TARGET_FILE:ffsim>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/unknown_model.yaml)

@@ -2,10 +2,13 @@
 #include "ground/archive/archive.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -386,6 +389,54 @@ TEST_F(ArchiveTest, TenThousandRowBatchCommitTime) {
               ms(t2 - t1).count());
   EXPECT_EQ(a.row_counts().at("housekeeping"), 10000);
   EXPECT_EQ(a.integrity_check(), "ok");
+}
+
+// issue 15 item 2 (c): a commit that fails at the close is reported by close(), naming the rows lost, not
+// swallowed. The file system "fills" through RLIMIT_FSIZE (SIGXFSZ ignored: write() fails with EFBIG and
+// SQLite reports SQLITE_FULL), set just above what the file holds before the batch's commit.
+TEST_F(ArchiveTest, CloseReportsAFailedCommitWithTheRowsLost) {
+  const auto path = file("full.db");
+  Archive::Options o;
+  o.batch_rows = 1000000;  // one batch, committed by close()
+  Archive a(path, o);
+  RunInfo info;
+  a.write_run_info(info);
+  a.commit();
+  for (std::uint64_t k = 0; k < 2000; ++k) a.insert(make_hk(2, k));
+  ASSERT_EQ(a.pending_rows(), 2000u);
+  std::uintmax_t on_disk = fs::file_size(path);
+  if (fs::exists(path + "-wal")) on_disk = std::max(on_disk, fs::file_size(path + "-wal"));
+  struct rlimit before {};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &before), 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  struct rlimit tight = before;
+  tight.rlim_cur = static_cast<rlim_t>(on_disk + 8192);
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &tight), 0);
+  std::string error;
+  try {
+    a.close();
+  } catch (const archive::SqliteError& e) {
+    error = e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &before);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_NE(error.find("2000 rows"), std::string::npos) << error;
+  EXPECT_NE(error.find(path), std::string::npos) << error;
+  Archive back(path, {Archive::Mode::read_only});
+  EXPECT_EQ(back.query("SELECT COUNT(*) FROM housekeeping").rows.at(0).at(0), "0") << "the batch was lost";
+  EXPECT_EQ(back.integrity_check(), "ok");
+}
+
+TEST_F(ArchiveTest, CloseCommitsAndIsIdempotent) {
+  const auto path = file("closed.db");
+  {
+    Archive a(path);
+    for (std::uint64_t k = 0; k < 10; ++k) a.insert(make_hk(2, k));
+    a.close();
+    a.close();
+  }
+  Archive back(path, {Archive::Mode::read_only});
+  EXPECT_EQ(back.query("SELECT COUNT(*) FROM housekeeping").rows.at(0).at(0), "10");
 }
 
 }  // namespace
