@@ -253,6 +253,10 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     }
     if (got_frame.samples.empty()) {
       if (inbox.dropped) break;
+      if (stop) {
+        spdlog::warn("stopped while waiting for SensorFrame k={}", k);
+        return end.code = 1;
+      }
       spdlog::error("no SensorFrame k={} within {} s: the world is gone", k, 3 * cfg.member_timeout_s);
       return end.code = 1;
     }

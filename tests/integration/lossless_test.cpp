@@ -95,6 +95,7 @@ TEST(Lossless, GroundKilledAtFullSpeedLosesNothing) {
   ASSERT_TRUE(code) << "the run ended";
   const std::string out = read(tmp.path() / "run.txt");
   EXPECT_NE(out.find("ground restarted"), std::string::npos) << out;
+  EXPECT_NE(out.find("archive back-pressure"), std::string::npos) << "the world held a step: " << out;
   Archive a(archive.string(), {Archive::Mode::read_only});
   const std::int64_t steps = count(a, "SELECT MAX(step) + 1 FROM step_status");
   EXPECT_EQ(steps, 17031) << "three orbits of the demo's chief, whole steps";
