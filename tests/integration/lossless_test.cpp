@@ -121,7 +121,8 @@ TEST(Lossless, GroundKilledAtFullSpeedLosesNothing) {
 }
 
 // The archive's file system fills mid-run: the ground's commit fails (its error says so), `ffsim run` exits
-// non-zero, and run.json lists per source what the archive lacks; what was committed stays sound.
+// non-zero, and run.json lists per source what the archive lacks. ground.restart never: a resumed ground on
+// the full file system would fail again, or hang in its resume (waiting for a StepStatus after the world ended).
 TEST(Lossless, ArchiveFileSystemFullIsAFailureThatSaysWhatIsMissing) {
   ffsim::test::TempDir tmp("ffsim-lossless-full");
   const auto small = tmp.path() / "small";
@@ -132,10 +133,10 @@ TEST(Lossless, ArchiveFileSystemFullIsAFailureThatSaysWhatIsMissing) {
   ASSERT_EQ(code, 0) << "this test runs in its own mount namespace (tests/support/isolated.sh): " << mounted;
   const auto archive = small / "a.db";
   const auto runs = tmp.path() / "runs";
-  const auto r =
-      ffsim::test::run_ffsim("run " + kSource + "/scenarios/demo.yaml --set duration_s=1200 --runs-dir " +
-                                 runs.string() + " --archive " + archive.string(),
-                             tmp.path());
+  const auto r = ffsim::test::run_ffsim(
+      "run " + kSource + "/scenarios/demo.yaml --set duration_s=1200 --set ground.restart=never --runs-dir " +
+          runs.string() + " --archive " + archive.string(),
+      tmp.path());
   ffsim::test::shell("umount " + small.string() + " 2>/dev/null", code);
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("database or disk is full"), std::string::npos) << r.output;
