@@ -23,3 +23,9 @@ ffsim_add_dds_test(srp_differential_run_test SOURCES srp_differential_run_test.c
                    LABEL validation)
 add_dependencies(srp_differential_run_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)
 set_tests_properties(srp_differential_run_test PROPERTIES RESOURCE_LOCK ffsim_full_speed_runs)
+# Nothing lost, nothing hidden (issue 15): the ground SIGKILLed in a full-speed run loses no row (back-pressure);
+# the archive's file system full is a non-zero exit and run.json says what is missing.
+ffsim_add_dds_test(lossless_test SOURCES lossless_test.cpp
+  DEPS ffsim_archive nlohmann_json::nlohmann_json TIMEOUT 900)
+add_dependencies(lossless_test ffsim ffsim-world ffsim-ground ffsim-spacecraft)
+set_tests_properties(lossless_test PROPERTIES RESOURCE_LOCK ffsim_full_speed_runs)
