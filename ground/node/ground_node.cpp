@@ -19,6 +19,7 @@
 
 #include "ground/archive/archive.hpp"
 #include "ground/core/ground_core.hpp"
+#include "ground/node/intake.hpp"
 #include "ground/node/wire.hpp"
 #include "services/bus/endpoint.hpp"
 #include "services/bus/readmission.hpp"
@@ -28,150 +29,10 @@
 namespace ffsim::ground {
 namespace {
 using Clock = std::chrono::steady_clock;
-using Sample = std::variant<ffsim::Housekeeping, ffsim::NavState, ffsim::TruthFrame, ffsim::ManeuverReport,
-                            ffsim::StepStatus, ffsim::CommandAck>;
 constexpr auto kAckWait = std::chrono::milliseconds(2000);
-
-// Samples from the middleware threads to the archive thread (SQLite is used from one thread). Only samples
-// the loop must act on at once wake it (a StepStatus, a decision step's telemetry, a full batch); the rest
-// wait for the next wake, so the archive thread is woken about once per step instead of once per sample.
-class Inbox {
- public:
-  static constexpr std::size_t batch = 1024;
-  void push(Sample s, bool urgent) {
-    bool wake = urgent;
-    {
-      std::lock_guard lock(mutex_);
-      queue_.push_back(std::move(s));
-      wake = wake || queue_.size() >= batch;
-    }
-    if (wake) cv_.notify_one();
-  }
-  std::deque<Sample> take(std::chrono::milliseconds wait) {
-    std::unique_lock lock(mutex_);
-    cv_.wait_for(lock, wait, [&] { return !queue_.empty(); });
-    std::deque<Sample> out;
-    out.swap(queue_);
-    return out;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::deque<Sample> queue_;
-};
-
-// The step of the first StepStatus heard (a resumed ground joins the formation there).
-class FirstStatus {
- public:
-  void set(std::uint64_t step) {
-    std::lock_guard lock(mutex_);
-    if (step_) return;
-    step_ = step;
-    cv_.notify_all();
-  }
-  bool wait(std::chrono::milliseconds timeout, std::uint64_t& step) {
-    std::unique_lock lock(mutex_);
-    if (!cv_.wait_for(lock, timeout, [&] { return step_.has_value(); })) return false;
-    step = *step_;
-    return true;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::optional<std::uint64_t> step_;
-};
-
-// What the middleware threads hand the loop: the inbox, step-stamped receipts for the decision barrier
-// ((step, sc_id) of Housekeeping and NavState), the world's live set, lost participants, operator requests.
-struct Receipts {
-  Inbox inbox;
-  // The decision step the loop waits for; its telemetry wakes the loop (UINT64_MAX: no decisions).
-  std::atomic<std::uint64_t> decision_due{std::numeric_limits<std::uint64_t>::max()};
-  std::atomic<std::uint64_t> foreign{0};
-  FirstStatus first_status;
-  mutable std::mutex mutex;  // guards everything below
-  std::set<std::pair<std::uint64_t, std::uint32_t>> hk_seen, nav_seen;
-  std::set<std::uint32_t> lost;
-  std::vector<std::uint32_t> live;
-  std::deque<PendingRequest> requests;  // wait for the next decision step (DESIGN §4 item 4)
-
-  void seen(std::set<std::pair<std::uint64_t, std::uint32_t>>& set, std::uint64_t step, std::uint32_t id) {
-    std::lock_guard lock(mutex);
-    set.insert({step, id});
-  }
-  // Decision barrier (DESIGN §4): Housekeeping and NavState of step k from every live spacecraft.
-  bool step_complete(std::uint64_t k) const {
-    std::lock_guard lock(mutex);
-    for (auto id : live)
-      if (!lost.contains(id) && (!hk_seen.contains({k, id}) || !nav_seen.contains({k, id}))) return false;
-    return true;
-  }
-  void forget_before(std::uint64_t k) {
-    std::lock_guard lock(mutex);
-    std::erase_if(hk_seen, [&](const auto& p) { return p.first < k; });
-    std::erase_if(nav_seen, [&](const auto& p) { return p.first < k; });
-  }
-  std::vector<PendingRequest> take_requests() {
-    std::lock_guard lock(mutex);
-    std::vector<PendingRequest> out(requests.begin(), requests.end());
-    requests.clear();
-    return out;
-  }
-  std::vector<std::uint32_t> live_ids() const {
-    std::lock_guard lock(mutex);
-    return live;
-  }
-  bool present(std::uint32_t id) const {
-    std::lock_guard lock(mutex);
-    return !lost.contains(id);
-  }
-};
 
 const bus::EndpointOptions archive_qos{"", bus::QosRow::archive_reader};
 const bus::EndpointOptions nav_qos{"sc/*", bus::QosRow::archive_reader};  // every spacecraft's partition
-
-// The readers' callbacks: a sample counts only from the participant entitled to it (bus::spoken_by).
-template <class T>
-auto from_spacecraft(Receipts& rx) {
-  return [&rx](const T& x, const bus::SampleOrigin& origin) {
-    if (!bus::spoken_by(origin, bus::ParticipantKind::spacecraft, x.sc_id())) return void(++rx.foreign);
-    rx.inbox.push(x, false);
-  };
-}
-template <class T>
-auto from_world(Receipts& rx) {
-  return [&rx](const T& x, const bus::SampleOrigin& origin) {
-    if (bus::spoken_by(origin, bus::ParticipantKind::world, 0)) rx.inbox.push(x, false);
-  };
-}
-template <class T>
-auto on_telemetry(Receipts& rx, std::set<std::pair<std::uint64_t, std::uint32_t>> Receipts::*seen) {
-  return [&rx, seen](const T& x, const bus::SampleOrigin& origin) {
-    if (!bus::spoken_by(origin, bus::ParticipantKind::spacecraft, x.sc_id())) return void(++rx.foreign);
-    rx.seen(rx.*seen, x.step(), x.sc_id());
-    rx.inbox.push(x, x.step() == rx.decision_due.load());
-  };
-}
-auto on_status(Receipts& rx) {
-  return [&rx](const ffsim::StepStatus& st, const bus::SampleOrigin& origin) {
-    if (!bus::spoken_by(origin, bus::ParticipantKind::world, 0)) return;
-    {
-      std::lock_guard lock(rx.mutex);
-      rx.live = st.live_ids();
-    }
-    rx.first_status.set(st.step());
-    rx.inbox.push(st, true);
-  };
-}
-auto on_request(Receipts& rx) {
-  return [&rx](const ffsim::OperatorRequest& r, const bus::SampleOrigin& origin) {
-    if (!bus::spoken_by(origin, bus::ParticipantKind::console, r.console_id())) return void(++rx.foreign);
-    std::lock_guard lock(rx.mutex);
-    rx.requests.push_back({r.console_id(), r.request_id(), r.text().to_string()});
-  };
-}
 
 // Every endpoint of the ground (the topic list of ground_node.hpp); callbacks only fill Receipts.
 struct Endpoints {
@@ -250,124 +111,6 @@ struct Endpoints {
   bus::Writer<ffsim::Ready> ready;
   std::map<std::uint32_t, std::unique_ptr<bus::Writer<ffsim::Command>>> command;  // by sc_id
   const bus::PeerCallbackScope on_peer;
-};
-
-// The archive thread's view of the run: every sample archived, the latest telemetry per spacecraft (the
-// decision snapshot), the highest step per table and spacecraft (the run's tail), and the world's word on
-// determinism.
-class Ledger {
- public:
-  Ledger(const scenario::Scenario& s, Archive& archive, GroundRunSummary& summary,
-         std::vector<std::uint32_t> live)
-      : s_(s), archive_(archive), summary_(summary), status_live_(std::move(live)) {}
-
-  void take(const Sample& sample) {
-    std::visit([this](const auto& x) { on(x); }, sample);
-  }
-
-  FormationSnapshot snapshot(std::uint64_t k, const Receipts& rx) const {
-    FormationSnapshot snap;
-    snap.step = k;
-    snap.t_s = static_cast<double>(k) * s_.dt_s;
-    for (const auto& sc : s_.spacecraft) {
-      SpacecraftTelemetry tm;
-      tm.sc_id = sc.sc_id;
-      tm.in_live_set = std::find(status_live_.begin(), status_live_.end(), sc.sc_id) != status_live_.end();
-      tm.dropped = dropped_ids_.contains(sc.sc_id);
-      tm.participant_present = rx.present(sc.sc_id);
-      tm.fuel_initial_kg = sc.fuel_kg;
-      tm.isp_s = sc.isp_s;
-      if (const auto it = latest_hk_.find(sc.sc_id); it != latest_hk_.end()) tm.hk = it->second;
-      if (const auto it = latest_nav_.find(sc.sc_id); it != latest_nav_.end()) tm.nav = it->second;
-      snap.spacecraft.push_back(tm);
-    }
-    return snap;
-  }
-  // Every live spacecraft's last-step telemetry and truth are in (samples of one writer arrive in order).
-  bool tail_complete() const {
-    for (auto id : final_live_)
-      for (const auto* m : {&last_hk_, &last_nav_, &last_truth_})
-        if (const auto it = m->find(id); it == m->end() || it->second < summary_.last_step) return false;
-    return true;
-  }
-  bool world_deterministic() const { return world_deterministic_; }
-
- private:
-  static void note(std::map<std::uint32_t, std::uint64_t>& m, std::uint32_t id, std::uint64_t step) {
-    auto [it, fresh] = m.try_emplace(id, step);
-    if (!fresh) it->second = std::max(it->second, step);
-  }
-  void on(const ffsim::CommandAck& x) { archive_.insert_command_ack(x); }
-  void on(const ffsim::ManeuverReport& x) { archive_.insert(x); }
-  void on(const ffsim::TruthFrame& x) {
-    archive_.insert(x);
-    for (const auto& one : x.spacecraft()) note(last_truth_, one.sc_id(), x.step());
-  }
-  void on(const ffsim::Housekeeping& x) {
-    archive_.insert(x);
-    note(last_hk_, x.sc_id(), x.step());
-    const auto it = latest_hk_.find(x.sc_id());
-    if (it != latest_hk_.end() && it->second.step > x.step()) return;
-    if (const auto tm = from_wire(x))
-      latest_hk_.insert_or_assign(x.sc_id(), *tm);
-    else
-      spdlog::warn("housekeeping of sc {} step {}: mode {} is no MODE_*: not used", x.sc_id(), x.step(),
-                   x.mode());
-  }
-  void on(const ffsim::NavState& x) {
-    archive_.insert(x);
-    note(last_nav_, x.sc_id(), x.step());
-    const auto it = latest_nav_.find(x.sc_id());
-    if (it == latest_nav_.end() || it->second.step <= x.step())
-      latest_nav_.insert_or_assign(x.sc_id(), from_wire(x));
-  }
-  void on(const ffsim::StepStatus& x) {
-    archive_.insert(x);
-    const bool newest = x.step() >= summary_.last_step;  // a replayed one is older
-    summary_.last_step = std::max(summary_.last_step, x.step());
-    world_deterministic_ = world_deterministic_ && x.deterministic();
-    archive_step_events(x);
-    for (const auto& d : x.dropped())
-      if (d.kind() == bus::to_wire(bus::ParticipantKind::spacecraft)) dropped_ids_.insert(d.id());
-    if (newest) status_live_ = x.live_ids();
-    if (x.final_step()) {
-      summary_.final_step_seen = true;
-      final_live_ = x.live_ids();
-    }
-  }
-  // The event table (DESIGN §6): the scenario's scripted events of step k and every member drop, archived
-  // when the world's StepStatus of step k arrives (INSERT OR IGNORE keeps replays idempotent).
-  void archive_step_events(const ffsim::StepStatus& st) {
-    for (const auto& e : s_.events) {
-      if (e.step != st.step()) continue;
-      std::string detail = e.kind == scenario::EventKind::ground_command ? fmt::format("text={}", e.text)
-                                                                         : fmt::format("sc={}", e.sc_id);
-      if (e.value != 0.0) detail += fmt::format(" value={}", e.value);
-      archive_.insert(ArchiveEvent{st.step(), st.t(), "scenario", scenario::to_string(e.kind), detail});
-    }
-    for (const auto& d : st.dropped()) {
-      if (!drops_archived_.insert({d.kind(), d.id()}).second) continue;
-      static constexpr const char* kReasons[] = {"unknown", "timeout", "participant_lost", "event", "exited"};
-      const char* reason = d.reason() < std::size(kReasons) ? kReasons[d.reason()] : "unknown";
-      archive_.insert(ArchiveEvent{
-          d.step(), st.t(), "world", "member_dropped",
-          fmt::format("{}={} reason={}",
-                      d.kind() == bus::to_wire(bus::ParticipantKind::spacecraft) ? "sc" : "member", d.id(),
-                      reason)});
-    }
-  }
-
-  const scenario::Scenario& s_;
-  Archive& archive_;
-  GroundRunSummary& summary_;
-  std::map<std::uint32_t, HousekeepingTm> latest_hk_;
-  std::map<std::uint32_t, NavTm> latest_nav_;
-  std::set<std::uint32_t> dropped_ids_;
-  std::vector<std::uint32_t> status_live_;
-  std::map<std::uint32_t, std::uint64_t> last_hk_, last_nav_, last_truth_;
-  std::vector<std::uint32_t> final_live_;
-  std::set<std::pair<std::uint32_t, std::uint32_t>> drops_archived_;  // (kind, id)
-  bool world_deterministic_ = true;
 };
 
 // Writes and archives one step's decisions; with `wait`, waits until every reader acknowledged them (the
@@ -491,6 +234,7 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   po.qos_file = o.qos_file;
   bus::Participant participant(po);
   Receipts rx;
+  rx.limits = IntakeLimits::of(s);
   for (const auto& sc : s.spacecraft) rx.live.push_back(sc.sc_id);
   Endpoints ep(participant, s, rx);
 
@@ -602,6 +346,8 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   archive.set_run_info("wall_end", utc_now());
   archive.commit();
   if (rx.foreign > 0) spdlog::warn("foreign samples rejected count={}", rx.foreign.load());
+  if (rx.rejected > 0)
+    spdlog::warn("ill-formed or out-of-range samples rejected count={}", rx.rejected.load());
   // The archive is committed: only the DDS teardown is left, which main bounds (base/teardown_deadline.hpp).
   if (o.on_loop_end) o.on_loop_end(summary.final_step_seen ? 0 : 1);
   return summary;

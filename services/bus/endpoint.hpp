@@ -9,6 +9,7 @@
 #include <string>
 #include <thread>
 
+#include <fastcdr/exceptions/Exception.h>
 #include <fmt/core.h>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -50,6 +51,22 @@ struct EndpointEvents {
   std::function<void(int total)> on_deadline_missed;            // readers: requested deadline missed
 };
 
+// The type support every endpoint registers: fastddsgen's, except that a payload its CDR decoder throws on
+// (an octet that is no boolean, a string past its bound: fastcdr's BadParamException, which the generated
+// deserialize does not catch and which would end the process) is a refused sample, as a short one is
+// (issue 15 item 6, found by tests/fuzz/fuzz_world_intake).
+template <class T>
+class CheckedPubSubType : public reflect::type_traits<T>::pubsub_type {
+ public:
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    try {
+      return reflect::type_traits<T>::pubsub_type::deserialize(payload, data);
+    } catch (const eprosima::fastcdr::exception::Exception&) {
+      return false;
+    }
+  }
+};
+
 namespace detail {
 const TopicRow& require_topic(std::string_view name, std::string_view type);
 void require_partition(const TopicRow& row, const std::string& partition);
@@ -64,8 +81,8 @@ class Writer {
       : row_(detail::require_topic(topic_name, reflect::type_traits<T>::name)), listener_(*this) {
     detail::require_partition(row_, options.partition);
     events_ = std::move(events);
-    auto& topic = participant.topic(
-        row_.name, eprosima::fastdds::dds::TypeSupport(new typename reflect::type_traits<T>::pubsub_type()));
+    auto& topic =
+        participant.topic(row_.name, eprosima::fastdds::dds::TypeSupport(new CheckedPubSubType<T>()));
     publisher_ = &participant.publisher(options.partition);
     const auto qos = participant.writer_qos_for(options.qos_row.value_or(row_.writer_qos), *publisher_);
     writer_ =
@@ -133,8 +150,8 @@ class Reader {
         events_(std::move(events)),
         listener_(*this) {
     detail::require_partition(row_, options.partition);
-    auto& topic = participant.topic(
-        row_.name, eprosima::fastdds::dds::TypeSupport(new typename reflect::type_traits<T>::pubsub_type()));
+    auto& topic =
+        participant.topic(row_.name, eprosima::fastdds::dds::TypeSupport(new CheckedPubSubType<T>()));
     subscriber_ = &participant.subscriber(options.partition);
     const auto qos = participant.reader_qos_for(options.qos_row.value_or(row_.reader_qos), *subscriber_);
     reader_ =

@@ -16,6 +16,7 @@
 #include "services/bus/ready.hpp"
 #include "services/bus/step_buffer.hpp"
 #include "spacecraft/core/flight_core.hpp"
+#include "spacecraft/node/intake.hpp"
 #include "spacecraft/wire/wire.hpp"
 
 namespace ffsim::fsw {
@@ -25,47 +26,6 @@ using Clock = std::chrono::steady_clock;
 Clock::duration seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
 }
-
-// The chief assignment and guidance a SensorFrame says are in force (none at epoch / version 0).
-struct Decided {
-  std::optional<ffsim::ChiefAssignment> chief;
-  std::optional<ffsim::FormationGuidance> guidance;
-};
-
-// What the readers hand over, from the middleware's threads; the step loop takes it (DESIGN §4).
-struct Inbox {
-  std::atomic<bool> dropped{false};  // a frame flagged `dropped` came from the world
-  std::atomic<std::uint32_t> foreign{0};
-  bus::StepBuffer<ffsim::SensorFrame> frames;
-  bus::StepBuffer<ffsim::NavState> navs;
-  std::mutex mutex;
-  std::map<std::uint32_t, ffsim::ChiefAssignment> chiefs;      // by epoch
-  std::map<std::uint32_t, ffsim::FormationGuidance> guidance;  // own, by version
-  std::vector<GroundCommand> commands;                         // received since the last step
-
-  std::vector<GroundCommand> take_commands() {
-    std::lock_guard lock(mutex);
-    return std::exchange(commands, {});
-  }
-  // The chief epoch and guidance version in force must be held (DESIGN §4): waits for them until `until`.
-  std::optional<Decided> wait_for_decisions(const ffsim::SensorFrame& f, Clock::time_point until) {
-    for (;;) {
-      {
-        std::lock_guard lock(mutex);
-        const bool have_chief = f.chief_epoch() == 0 || chiefs.contains(f.chief_epoch());
-        const bool have_guidance = f.guidance_version() == 0 || guidance.contains(f.guidance_version());
-        if (have_chief && have_guidance) {
-          Decided d;
-          if (f.chief_epoch() != 0) d.chief = chiefs.at(f.chief_epoch());
-          if (f.guidance_version() != 0) d.guidance = guidance.at(f.guidance_version());
-          return d;
-        }
-      }
-      if (Clock::now() > until) return std::nullopt;
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-  }
-};
 
 template <class Endpoint>
 bus::MatchRequirement matched_by(const Endpoint& e, int at_least, const char* note = "") {
@@ -80,38 +40,25 @@ struct Endpoints {
   Endpoints(bus::Participant& p, const scenario::FlightSoftwareConfig& cfg, bool chief_only, Inbox& in)
       : self(cfg.sc_id),
         peer_ids(peers_of(cfg)),
+        limits(IntakeLimits::of(cfg)),
         sensor_reader(
             p, bus::topic::sensors,
-            [&in, id = self](const ffsim::SensorFrame& f, const bus::SampleOrigin& origin) {
-              if (!bus::spoken_by(origin, bus::ParticipantKind::world, 0) || f.sc_id() != id) return;
-              if (f.dropped()) {
-                in.dropped = true;
-                in.frames.wake();
-              } else {
-                in.frames.put(id, f.step(), f);
-              }
+            [&in, this](const ffsim::SensorFrame& f, const bus::SampleOrigin& origin) {
+              take_sensor_frame(f, origin, limits, in);
             },
             bus::EndpointOptions::for_spacecraft(self)),
         chief_reader(p, bus::topic::chief,
-                     [&in](const ffsim::ChiefAssignment& a, const bus::SampleOrigin& origin) {
-                       if (!bus::spoken_by(origin, bus::ParticipantKind::ground, 0)) return;
-                       std::lock_guard lock(in.mutex);
-                       in.chiefs[a.epoch()] = a;
+                     [&in, this](const ffsim::ChiefAssignment& a, const bus::SampleOrigin& origin) {
+                       take_chief(a, origin, limits, in);
                      }),
         guidance_reader(p, bus::topic::guidance,
-                        [&in, id = self](const ffsim::FormationGuidance& g, const bus::SampleOrigin& origin) {
-                          if (!bus::spoken_by(origin, bus::ParticipantKind::ground, 0) || g.sc_id() != id)
-                            return;
-                          std::lock_guard lock(in.mutex);
-                          in.guidance[g.version()] = g;
+                        [&in, this](const ffsim::FormationGuidance& g, const bus::SampleOrigin& origin) {
+                          take_guidance(g, origin, limits, in);
                         }),
         command_reader(
             p, bus::topic::command,
-            [&in, id = self](const ffsim::Command& c, const bus::SampleOrigin& origin) {
-              if (!bus::spoken_by(origin, bus::ParticipantKind::ground, 0) || c.sc_id() != id)
-                return void(++in.foreign);
-              std::lock_guard lock(in.mutex);
-              in.commands.push_back(wire::from_wire(c));
+            [&in, this](const ffsim::Command& c, const bus::SampleOrigin& origin) {
+              take_command(c, origin, limits, in);
             },
             bus::EndpointOptions::for_spacecraft(self)),
         ack(p, bus::topic::ack, bus::EndpointOptions::for_spacecraft(self)),
@@ -133,10 +80,8 @@ struct Endpoints {
     if (peer_ids.empty()) return;
     nav_reader.emplace(
         p, bus::topic::nav,
-        [&in, id = self](const ffsim::NavState& n, const bus::SampleOrigin& origin) {
-          if (!bus::spoken_by(origin, bus::ParticipantKind::spacecraft, n.sc_id())) return void(++in.foreign);
-          if (n.sc_id() == id) return;  // ours, back from sc/chief
-          in.navs.put(n.sc_id(), n.step(), n);
+        [&in, this](const ffsim::NavState& n, const bus::SampleOrigin& origin) {
+          take_nav(n, origin, limits, in);
         },
         bus::EndpointOptions{chief_only ? bus::chief_partition : bus::spacecraft_partitions(peer_ids),
                              std::nullopt});
@@ -182,6 +127,7 @@ struct Endpoints {
 
   std::uint32_t self;
   std::vector<std::uint32_t> peer_ids;
+  const IntakeLimits limits;
   bus::Reader<ffsim::SensorFrame> sensor_reader;
   std::optional<bus::Reader<ffsim::NavState>> nav_reader;
   bus::Reader<ffsim::ChiefAssignment> chief_reader;
@@ -314,6 +260,8 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
   if (!ep.acknowledged(std::chrono::duration_cast<std::chrono::milliseconds>(member_timeout)))
     spdlog::warn("telemetry not acknowledged by every reader before exit");
   if (inbox.foreign > 0) spdlog::warn("foreign samples rejected count={}", inbox.foreign.load());
+  if (inbox.rejected > 0)
+    spdlog::warn("ill-formed or out-of-range samples rejected count={}", inbox.rejected.load());
   return end.code = stop ? 1 : 0;
 }
 

@@ -28,3 +28,21 @@ ffsim_add_fuzzer(fuzz_operator_command SOURCES fuzz_operator_command.cpp DEPS ff
   SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/operator_command)
 ffsim_add_fuzzer(fuzz_archive_query SOURCES fuzz_archive_query.cpp DEPS ffsim_archive
   SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/archive_query)
+
+# The sample handlers of the three nodes (issue 15 item 6): records of (topic, CDR payload or field values)
+# through each node's intake into its core (tests/fuzz/sample_input.hpp). Their templates and seeds come from
+# a few real steps of scenarios/demo.yaml (demo_run.*); fuzz_make_seeds wrote tests/fuzz/corpus/*_intake.
+add_library(ffsim_fuzz_demo STATIC demo_run.cpp)
+ffsim_target_defaults(ffsim_fuzz_demo)
+target_compile_definitions(ffsim_fuzz_demo PUBLIC FFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(ffsim_fuzz_demo PUBLIC ffsim_world_node ffsim_spacecraft_node ffsim_ground_node)
+ffsim_add_fuzzer(fuzz_world_intake SOURCES fuzz_world_intake.cpp DEPS ffsim_fuzz_demo
+  SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/world_intake)
+ffsim_add_fuzzer(fuzz_spacecraft_intake SOURCES fuzz_spacecraft_intake.cpp DEPS ffsim_fuzz_demo
+  SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/spacecraft_intake)
+ffsim_add_fuzzer(fuzz_ground_intake SOURCES fuzz_ground_intake.cpp DEPS ffsim_fuzz_demo
+  SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/ground_intake)
+add_executable(fuzz_make_seeds make_seeds.cpp)
+ffsim_target_defaults(fuzz_make_seeds)
+target_link_libraries(fuzz_make_seeds PRIVATE ffsim_fuzz_demo)
+set_target_properties(fuzz_make_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)

@@ -19,56 +19,12 @@
 #include "services/bus/ready.hpp"
 #include "services/bus/step_buffer.hpp"
 #include "services/world/core/world_core.hpp"
+#include "services/world/node/intake.hpp"
 #include "services/world/node/wire.hpp"
 
 namespace ffsim::world {
 namespace {
 using Clock = std::chrono::steady_clock;
-
-// What the ground has decided, as the world needs it to stamp SensorFrames (DESIGN §4).
-class Decisions {
- public:
-  void add_chief(const ffsim::ChiefAssignment& a) {
-    std::lock_guard lock(mutex_);
-    chiefs_.push_back(a);
-  }
-  void add_guidance(const ffsim::FormationGuidance& g) {
-    std::lock_guard lock(mutex_);
-    auto& v = guidance_[g.sc_id()];
-    v.push_back({g.version(), g.effective_step()});
-  }
-  bool has_chief() const {
-    std::lock_guard lock(mutex_);
-    return !chiefs_.empty();
-  }
-  // The assignment in force at step k: the highest epoch with effective_step <= k.
-  std::pair<std::uint32_t, std::uint32_t> chief_at(std::uint64_t k, std::uint32_t fallback_id) const {
-    std::lock_guard lock(mutex_);
-    std::uint32_t epoch = 0, id = fallback_id;
-    for (const auto& a : chiefs_) {
-      if (a.effective_step() <= k && a.epoch() >= epoch) {
-        epoch = a.epoch();
-        id = a.chief_id();
-      }
-    }
-    return {id, epoch};
-  }
-  std::uint32_t guidance_version_at(std::uint32_t sc_id, std::uint64_t k) const {
-    std::lock_guard lock(mutex_);
-    std::uint32_t version = 0;
-    if (auto it = guidance_.find(sc_id); it != guidance_.end()) {
-      for (const auto& [v, eff] : it->second) {
-        if (eff <= k) version = std::max(version, v);
-      }
-    }
-    return version;
-  }
-
- private:
-  mutable std::mutex mutex_;
-  std::vector<ffsim::ChiefAssignment> chiefs_;
-  std::map<std::uint32_t, std::vector<std::pair<std::uint32_t, std::uint64_t>>> guidance_;
-};
 
 // Members whose participant disappeared (DESIGN §4: dropped at once, not after the timeout). A spacecraft
 // lost is lost for good; the ground is lost while no ground participant is present (a restarted ground is a
@@ -119,7 +75,8 @@ bus::ParticipantOptions participant_options(const WorldNodeOptions& o) {
 // reverse: a callback only touches members declared before its endpoint.
 struct Endpoints {
   Endpoints(const scenario::Scenario& s, const WorldNodeOptions& o, const std::vector<std::uint32_t>& ids)
-      : participant(participant_options(o)),
+      : limits(IntakeLimits::of(s)),
+        participant(participant_options(o)),
         sensors(sensor_writers(participant, ids)),
         truth(participant, bus::topic::truth),
         status(participant, bus::topic::step_status),
@@ -128,23 +85,19 @@ struct Endpoints {
         playback_status(participant, bus::topic::playback_step_status, s.recorder.max_steps),
         actuation_reader(participant, bus::topic::actuation,
                          [this](const ffsim::Actuation& a, const bus::SampleOrigin& origin) {
-                           if (!bus::spoken_by(origin, bus::ParticipantKind::spacecraft, a.sc_id())) {
-                             ++foreign;  // only the participant that announced sc=<id> speaks for it
-                             return;
-                           }
-                           actuations.put(a.sc_id(), a.step(), a);
+                           take_actuation(a, origin, limits, actuations, counts);
                          }),
         ground_step_reader(participant, bus::topic::ground_step,
                            [this](const ffsim::GroundStep& g, const bus::SampleOrigin& origin) {
-                             if (from_ground(origin)) ground_steps.put(0, g.step(), g);
+                             take_ground_step(g, origin, limits, ground_steps, counts);
                            }),
         chief_reader(participant, bus::topic::chief,
                      [this](const ffsim::ChiefAssignment& a, const bus::SampleOrigin& origin) {
-                       if (from_ground(origin)) decisions.add_chief(a);
+                       take_chief(a, origin, limits, decisions, counts);
                      }),
         guidance_reader(participant, bus::topic::guidance,
                         [this](const ffsim::FormationGuidance& g, const bus::SampleOrigin& origin) {
-                          if (from_ground(origin)) decisions.add_guidance(g);
+                          take_guidance(g, origin, limits, decisions, counts);
                         }),
         ready(participant),
         on_peer(participant, [this](bus::PeerEvent event, const bus::PeerInfo& info) {
@@ -155,9 +108,6 @@ struct Endpoints {
           ground_steps.wake();
         }) {}
 
-  static bool from_ground(const bus::SampleOrigin& origin) {
-    return bus::spoken_by(origin, bus::ParticipantKind::ground, 0);
-  }
   static std::map<std::uint32_t, std::unique_ptr<bus::Writer<ffsim::SensorFrame>>> sensor_writers(
       bus::Participant& participant, const std::vector<std::uint32_t>& ids) {
     std::map<std::uint32_t, std::unique_ptr<bus::Writer<ffsim::SensorFrame>>> out;
@@ -168,6 +118,7 @@ struct Endpoints {
     return out;
   }
 
+  const IntakeLimits limits;
   bus::Participant participant;
   std::map<std::uint32_t, std::unique_ptr<bus::Writer<ffsim::SensorFrame>>> sensors;
   bus::Writer<ffsim::TruthFrame> truth;
@@ -177,7 +128,7 @@ struct Endpoints {
   bus::PlaybackSource playback;
   bus::PlaybackChannel<ffsim::TruthFrame> playback_truth;
   bus::PlaybackChannel<ffsim::StepStatus> playback_status;
-  std::atomic<std::uint64_t> foreign{0};
+  IntakeCounts counts;
   bus::StepBuffer<ffsim::Actuation> actuations;
   bus::StepBuffer<ffsim::GroundStep> ground_steps;
   Decisions decisions;
@@ -377,7 +328,10 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
     }
     if (m.live.empty()) break;
   }
-  if (e.foreign > 0) spdlog::warn("foreign actuation samples rejected count={}", e.foreign.load());
+  if (e.counts.foreign > 0)
+    spdlog::warn("foreign actuation samples rejected count={}", e.counts.foreign.load());
+  if (e.counts.rejected > 0)
+    spdlog::warn("ill-formed or out-of-range samples rejected count={}", e.counts.rejected.load());
   // A replay still going on when the run ends is finished first (bounded).
   e.playback.finish(Clock::now() + member_timeout, e.playback_truth, e.playback_status);
   // The final StepStatus and the truth must reach everyone (the ground may lag) before the participant goes.
