@@ -5,6 +5,9 @@
 #include <string>
 
 #include <spdlog/spdlog.h>
+#include <Eigen/Eigenvalues>
+
+#include "astro/packed_covariance.hpp"
 
 #include "services/bus/reflect/well_formed.hpp"
 
@@ -39,6 +42,29 @@ std::optional<std::string> no_orbit(const char* what, const std::array<double, 3
     return std::string(what) + " |r| = " + std::to_string(rn) + " m, |v| = " + std::to_string(vn) +
            " m/s is no Earth orbit";
   return std::nullopt;
+}
+
+// A peer's covariance enters our filters (as the chief's uncertainty, or a relative one): it must be one, i.e.
+// symmetric (it is, by packing) and positive definite, with σ below 10^7 m — a zero or negative variance made
+// the relative estimator publish NaN (found by fuzz_spacecraft_intake). Every real filter's covariance passes
+// with orders of magnitude to spare (the demo's smallest variance is 2·10^-5).
+std::optional<std::string> no_covariance(const char* what,
+                                         const std::array<double, astro::kPackedCov6>& packed) {
+  const astro::Mat6 p = astro::unpack_upper(packed);
+  const Eigen::SelfAdjointEigenSolver<astro::Mat6> eig(p, Eigen::EigenvaluesOnly);
+  if (eig.info() == Eigen::Success && eig.eigenvalues().minCoeff() > 0.0 &&
+      eig.eigenvalues().maxCoeff() <= 1e14)
+    return std::nullopt;
+  return std::string(what) + " is no positive-definite covariance";
+}
+
+// A relative state beyond 10^5 km or 20 km/s is no formation's (the LVLH frames of two Earth orbits).
+std::optional<std::string> no_relative_state(const std::array<double, 3>& r, const std::array<double, 3>& v) {
+  const double rn = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  const double vn = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (rn <= 1.0e8 && vn <= 2.0e4) return std::nullopt;
+  return "relative estimate |r| = " + std::to_string(rn) + " m, |v| = " + std::to_string(vn) +
+         " m/s is no formation's";
 }
 
 // A step past the run, or a time that is not the step's (t_k = k·dt): the filters propagate to t, so a time
@@ -118,6 +144,9 @@ void take_nav(const ffsim::NavState& n, const bus::SampleOrigin& origin, const I
   if (!fault && n.raw_gnss().valid())
     fault = no_orbit("raw GNSS fix", n.raw_gnss().pos_eci_m(), n.raw_gnss().vel_eci_mps());
   if (!fault && n.abs_valid()) fault = no_orbit("absolute estimate", n.abs_pos_eci_m(), n.abs_vel_eci_mps());
+  if (!fault && n.abs_valid()) fault = no_covariance("absolute covariance", n.abs_cov());
+  if (!fault && n.rel_valid()) fault = no_relative_state(n.rel_pos_lvlh_m(), n.rel_vel_lvlh_mps());
+  if (!fault && n.rel_valid()) fault = no_covariance("relative covariance", n.rel_cov());
   if (rejected("nav state", fault, in)) return;
   in.navs.put(n.sc_id(), n.step(), n);
 }

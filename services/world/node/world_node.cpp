@@ -86,7 +86,8 @@ struct Endpoints {
         playback_status(participant, bus::topic::playback_step_status, s.recorder.max_steps),
         watermark_reader(participant, bus::topic::watermark,
                          [this](const ffsim::ArchiveWatermark& w, const bus::SampleOrigin& origin) {
-                           if (from_ground(origin)) watermarks.put(w.sc_id(), w.committed_step());
+                           if (bus::spoken_by(origin, bus::ParticipantKind::ground, 0))
+                             watermarks.put(w.sc_id(), w.committed_step());
                          }),
         actuation_reader(participant, bus::topic::actuation,
                          [this](const ffsim::Actuation& a, const bus::SampleOrigin& origin) {
