@@ -2,6 +2,7 @@
 #   ffsim_add_library(NAME SOURCES ... [DEPS ...])
 #   ffsim_add_unit_test(NAME SOURCES ... [DEPS ...] [LABEL unit] [WORKING_DIRECTORY dir])
 #   ffsim_add_benchmark(NAME SOURCES ... [DEPS ...])
+#   ffsim_label_needs(LABEL TARGET ...)   ffsim_add_label_targets()
 
 set(FFSIM_WARNINGS -Wall -Wextra -Wpedantic)
 if(FFSIM_WERROR)
@@ -29,6 +30,23 @@ function(ffsim_add_executable name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endfunction()
 
+# Per CTest label, the targets its tests run, so that a preset can build one label's tests only (the sanitizer
+# presets): ffsim_add_label_targets() then adds a target `ffsim_tests_<label>` per label that builds them.
+function(ffsim_label_needs label)
+  set_property(GLOBAL APPEND PROPERTY FFSIM_LABEL_TARGETS_${label} ${ARGN})
+  set_property(GLOBAL APPEND PROPERTY FFSIM_LABELS ${label})
+endfunction()
+
+function(ffsim_add_label_targets)
+  get_property(labels GLOBAL PROPERTY FFSIM_LABELS)
+  list(REMOVE_DUPLICATES labels)
+  foreach(label IN LISTS labels)
+    get_property(targets GLOBAL PROPERTY FFSIM_LABEL_TARGETS_${label})
+    add_custom_target(ffsim_tests_${label})
+    add_dependencies(ffsim_tests_${label} ${targets})
+  endforeach()
+endfunction()
+
 # A GoogleTest program registered with CTest under one label (unit, integration, interop, validation).
 # ISOLATED: run it in a private network namespace with its own /dev/shm (tests/support/isolated.sh), for
 # programs that open DDS participants.
@@ -46,6 +64,7 @@ function(ffsim_add_gtest name)
   else()
     add_test(NAME ${name} COMMAND ${name})
   endif()
+  ffsim_label_needs(${ARG_LABEL} ${name})
   set_tests_properties(${name} PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT}
                                           ENVIRONMENT "FFSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};FFSIM_BINARY_DIR=${PROJECT_BINARY_DIR}")
 endfunction()
