@@ -58,6 +58,11 @@ function(ffsim_add_gtest name)
   add_executable(${name} ${ARG_SOURCES})
   ffsim_target_defaults(${name})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+    # GCC 12 at -O1 with sanitizer instrumentation warns falsely inside libstdc++'s <regex> (run_test.cpp:
+    # -Wmaybe-uninitialized on std::function in _NFA::_M_insert_subexpr_begin); the ci preset keeps the warning.
+    target_compile_options(${name} PRIVATE -Wno-maybe-uninitialized)
+  endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   if(ARG_ISOLATED)
     add_test(NAME ${name} COMMAND ${PROJECT_SOURCE_DIR}/tests/support/isolated.sh $<TARGET_FILE:${name}>)
