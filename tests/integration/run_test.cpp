@@ -177,7 +177,17 @@ TEST(Run, StalledDeputyIsDroppedAndExitsThreeWhenItWakes) {
     }
   }
   ASSERT_GT(pid, 0) << "no run.json with sc-3";
-  std::this_thread::sleep_for(std::chrono::seconds(3));  // past the Ready handshake, stepping at 20 steps/s
+  // Past the Ready handshake: wait for the archive's first committed steps (a fixed wait is too short for a
+  // startup under the sanitizers on a loaded machine).
+  const auto stepping_by = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  for (std::int64_t steps = 0; steps < 10 && std::chrono::steady_clock::now() < stepping_by;) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    try {
+      Archive peek(archive.string(), {Archive::Mode::read_only});
+      steps = count(peek, "SELECT COUNT(*) FROM step_status");
+    } catch (const std::exception&) {  // not created yet
+    }
+  }
   ASSERT_EQ(::kill(pid, SIGSTOP), 0);
   stopped = true;
   // Longer than member_timeout_s: the world drops it for the timeout (before the 2 s participant lease can
