@@ -71,9 +71,13 @@ class FirstStatus {
     step_ = step;
     cv_.notify_all();
   }
-  bool wait(std::chrono::milliseconds timeout, std::uint64_t& step) {
+  // Bounded by `timeout`, and by `stop` (SIGTERM is honoured during the wait).
+  bool wait(std::chrono::milliseconds timeout, std::uint64_t& step, const std::atomic<bool>& stop) {
+    const auto until = Clock::now() + timeout;
     std::unique_lock lock(mutex_);
-    if (!cv_.wait_for(lock, timeout, [&] { return step_.has_value(); })) return false;
+    while (!step_ && !stop && Clock::now() < until)
+      cv_.wait_for(lock, std::chrono::milliseconds(100), [&] { return step_.has_value(); });
+    if (!step_) return false;
     step = *step_;
     return true;
   }
@@ -92,7 +96,13 @@ struct Receipts {
   std::atomic<std::uint64_t> decision_due{std::numeric_limits<std::uint64_t>::max()};
   std::atomic<std::uint64_t> foreign{0};
   FirstStatus first_status;
-  mutable std::mutex mutex;  // guards everything below
+  // The world has begun step `reached` (its StepStatus of reached − 1 is in): a decision step is never
+  // decided before the world reaches it, whatever telemetry is (not) there.
+  std::atomic<std::uint64_t> reached{0};
+  std::atomic<Clock::rep> last_status_at{0};  // Clock time of the last StepStatus
+  std::atomic<bool> world_lost{false};        // the world's participant left
+  std::atomic<bool> peer_returned{false};     // a source's participant came back: watermarks go out again
+  mutable std::mutex mutex;                   // guards everything below
   std::set<std::pair<std::uint64_t, std::uint32_t>> hk_seen, nav_seen;
   std::set<std::uint32_t> lost;
   std::vector<std::uint32_t> live;
@@ -103,11 +113,18 @@ struct Receipts {
     set.insert({step, id});
   }
   // Decision barrier (DESIGN §4): Housekeeping and NavState of step k from every live spacecraft.
+  // Not complete before the world reached step k, nor when no live spacecraft is present (every one lost:
+  // nothing was received, and deciding would run ahead of the run on no telemetry).
   bool step_complete(std::uint64_t k) const {
+    if (k > reached.load()) return false;
     std::lock_guard lock(mutex);
-    for (auto id : live)
-      if (!lost.contains(id) && (!hk_seen.contains({k, id}) || !nav_seen.contains({k, id}))) return false;
-    return true;
+    bool any = false;
+    for (auto id : live) {
+      if (lost.contains(id)) continue;
+      if (!hk_seen.contains({k, id}) || !nav_seen.contains({k, id})) return false;
+      any = true;
+    }
+    return any;
   }
   void forget_before(std::uint64_t k) {
     std::lock_guard lock(mutex);
@@ -162,6 +179,8 @@ auto on_status(Receipts& rx) {
       std::lock_guard lock(rx.mutex);
       rx.live = st.live_ids();
     }
+    if (st.step() + 1 > rx.reached.load()) rx.reached = st.step() + 1;
+    rx.last_status_at = Clock::now().time_since_epoch().count();
     rx.first_status.set(st.step());
     rx.inbox.push(st, true);
   };
@@ -188,9 +207,12 @@ struct Endpoints {
         ack(p, bus::topic::ack, from_spacecraft<ffsim::CommandAck>(rx), nav_qos),
         // Playback (DESIGN §6): what the spacecraft and the world kept past our watermark, replayed to a
         // resumed ground; archived like the live samples (INSERT OR IGNORE: one row for both).
-        playback_hk(p, bus::topic::playback_housekeeping, from_spacecraft<ffsim::Housekeeping>(rx),
-                    archive_qos),
-        playback_nav(p, bus::topic::playback_nav, from_spacecraft<ffsim::NavState>(rx), archive_qos),
+        // Replayed telemetry counts for the decision barrier too: a ground cut off and back (same session)
+        // decides the steps it missed from it.
+        playback_hk(p, bus::topic::playback_housekeeping,
+                    on_telemetry<ffsim::Housekeeping>(rx, &Receipts::hk_seen), archive_qos),
+        playback_nav(p, bus::topic::playback_nav, on_telemetry<ffsim::NavState>(rx, &Receipts::nav_seen),
+                     archive_qos),
         playback_maneuver(p, bus::topic::playback_maneuver, from_spacecraft<ffsim::ManeuverReport>(rx),
                           archive_qos),
         playback_truth(p, bus::topic::playback_truth, from_world<ffsim::TruthFrame>(rx), archive_qos),
@@ -203,11 +225,18 @@ struct Endpoints {
         watermark(p, bus::topic::watermark),
         ready(p, bus::topic::ready),
         on_peer(p, [&rx](bus::PeerEvent event, const bus::PeerInfo& peer) {
-          if (event == bus::PeerEvent::discovered || !peer.identity ||
-              peer.identity->kind != bus::ParticipantKind::spacecraft)
-            return;
+          if (!peer.identity) return;
+          const bool found = event == bus::PeerEvent::discovered;
+          if (peer.identity->kind == bus::ParticipantKind::world) rx.world_lost = !found;
+          if (found) rx.peer_returned = true;
+          if (peer.identity->kind != bus::ParticipantKind::spacecraft) return;
+          // A spacecraft cut off past the lease and back is present again (the world's live set says
+          // whether it is still a member).
           std::lock_guard lock(rx.mutex);
-          rx.lost.insert(peer.identity->id);
+          if (found)
+            rx.lost.erase(peer.identity->id);
+          else
+            rx.lost.insert(peer.identity->id);
         }) {
     for (const auto& sc : s.spacecraft)
       command[sc.sc_id] = std::make_unique<bus::Writer<ffsim::Command>>(
@@ -520,8 +549,14 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   std::uint64_t resume_step = 0;  // the step of the first StepStatus a resumed ground saw
   int n = static_cast<int>(s.spacecraft.size());
   if (o.resume) {
-    if (ep.status.wait_for_matched(1, ready_timeout) < 1 || !rx.first_status.wait(ready_timeout, resume_step))
+    const auto until = Clock::now() + ready_timeout;
+    while (!stop && Clock::now() < until &&
+           ep.status.wait_for_matched(1, std::chrono::milliseconds(100)) < 1) {
+    }
+    if (ep.status.matched() < 1 || !rx.first_status.wait(ready_timeout, resume_step, stop)) {
+      if (stop) throw RuntimeError("--resume: stopped while waiting for the world's first StepStatus");
       throw bus::Timeout("--resume: no StepStatus from the world (is the run still going?)");
+    }
     n = static_cast<int>(rx.live_ids().size());
     spdlog::info("resuming at step {} with {} live spacecraft", resume_step, n);
   }
@@ -572,8 +607,28 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   const auto drain = [&](std::chrono::milliseconds wait) {
     for (const auto& sample : rx.inbox.take(wait)) ledger.take(sample);
   };
+  const auto since_status = [&] {
+    return Clock::now() - Clock::time_point(Clock::duration(rx.last_status_at.load()));
+  };
+  rx.last_status_at = Clock::now().time_since_epoch().count();
+  bool world_gone = false;
   while (!stop && !summary.final_step_seen) {
     drain(std::chrono::milliseconds(20));
+    // The world left before its final step (killed, or the run ended before a late resumed ground heard
+    // it): its participant went and no StepStatus came for 3 × the member timeout (as a spacecraft waits for
+    // its SensorFrame: a world stopped a while comes back). The ground ends (exit 1).
+    if (rx.world_lost && since_status() > 3 * member_timeout) {
+      drain(std::chrono::milliseconds(0));
+      spdlog::error(
+          "the world is gone: no StepStatus for {} s since step {} and its participant left; "
+          "the run ended without its final step",
+          3 * s.lockstep.member_timeout_s, summary.last_step);
+      world_gone = true;
+      break;
+    }
+    // A source cut off past the lease and back (a partition, a stop) hears every watermark again: a source
+    // replays what it keeps past it (services/bus/playback.hpp).
+    if (rx.peer_returned.exchange(false)) publish_watermarks(archive.watermarks());
     if (period > 0 && rx.step_complete(next_decision)) {
       drain(std::chrono::milliseconds(0));  // the step's telemetry into the snapshot
       const auto requests = rx.take_requests();
@@ -611,6 +666,13 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
     summary.tail_missing = ledger.tail_missing();
     spdlog::error("archive tail incomplete at the end of the run after {} s: missing {}",
                   s.lockstep.member_timeout_s, summary.tail_missing);
+    ground_in_time = false;
+  }
+  if (!summary.final_step_seen) {
+    spdlog::error(
+        "archive incomplete: the run's final step never reached the ground ({}; last StepStatus "
+        "step {}): the steps after it are not in the archive",
+        world_gone ? "the world is gone" : "stopped", summary.last_step);
     ground_in_time = false;
   }
   answer_undecided(ep, rx.take_requests(), GroundCore::Undecided::run_ended);

@@ -8,9 +8,12 @@
 //   ... before leaving: source.finish(deadline, hk, nav, ...); source.settle(deadline, hk, nav, ...);
 //   then hk.unarchived() is what the archive will never hold (DESIGN §6: the source exits 1 naming it).
 // Not thread-safe: the lockstep thread owns the channels; the watermark arrives on a middleware thread.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <mutex>
+#include <optional>
 #include <string_view>
 #include <thread>
 
@@ -66,7 +69,22 @@ class PlaybackSource {
                   if (!spoken_by(o, bus::ParticipantKind::ground, 0) || w.sc_id() != source) return;
                   committed_ = w.committed_step();
                   if (w.ground_session() > session_) session_ = w.ground_session();
+                  // The first watermark of a ground that came back: it proves its readers are up again.
+                  if (return_pending_.exchange(false)) ++returns_;
                 }) {}
+
+  // The node's peer events (one callback per participant: the node forwards them). A ground participant
+  // lost and found again (a partition or a stop past the lease, the same session) missed what we wrote
+  // meanwhile: at its next watermark we replay everything we keep past it, as for a new session.
+  void on_peer(PeerEvent event, const PeerInfo& peer) {
+    if (!peer.identity || peer.identity->kind != ParticipantKind::ground) return;
+    std::lock_guard lock(peer_mutex_);
+    if (event != PeerEvent::discovered)
+      lost_ground_ = peer.key;
+    else if (lost_ground_ == peer.key)  // a restarted ground is another participant: a new session
+      return_pending_ = true;
+    if (event == PeerEvent::discovered) lost_ground_.reset();
+  }
 
   std::uint64_t committed() const { return committed_.load(); }
   // Between steps: trim every channel to the watermark; for a new session, once every channel is matched,
@@ -74,9 +92,13 @@ class PlaybackSource {
   template <class... Channel>
   void service(Channel&... channels) {
     if (const auto c = committed_.load(); c != kNothingCommitted) (channels.committed(c), ...);
-    if (session_ > replayed_session_ && (channels.matched() && ...)) {
-      replayed_session_ = session_;
-      spdlog::info("replaying {} samples to ground session {}", (channels.size() + ...), replayed_session_);
+    const bool returned = returns_.load() > replayed_returns_;
+    if ((session_ > replayed_session_ || returned) && (channels.matched() && ...)) {
+      replayed_session_ = std::max(replayed_session_, session_.load());
+      replayed_returns_ = returns_.load();
+      spdlog::log(returned ? spdlog::level::warn : spdlog::level::info,
+                  "replaying {} samples to ground session {}{}", (channels.size() + ...), replayed_session_,
+                  returned ? " (it was cut off and came back)" : "");
       (channels.start_replay(), ...);
     }
     (channels.pump(), ...);
@@ -105,6 +127,11 @@ class PlaybackSource {
   std::atomic<std::uint64_t> committed_{kNothingCommitted};
   std::atomic<std::uint32_t> session_{0};
   std::uint32_t replayed_session_ = 1;
+  std::mutex peer_mutex_;
+  std::optional<ParticipantKey> lost_ground_;  // guarded by peer_mutex_
+  std::atomic<bool> return_pending_{false};
+  std::atomic<std::uint32_t> returns_{0};
+  std::uint32_t replayed_returns_ = 0;
   Reader<ffsim::ArchiveWatermark> reader_;  // last: its callback uses the members above
 };
 

@@ -24,6 +24,7 @@ namespace ffsim::fsw {
 namespace {
 using Clock = std::chrono::steady_clock;
 constexpr auto kSlice = std::chrono::milliseconds(5);  // the frame wait, between two services of the replay
+constexpr auto kStalled = std::chrono::seconds(1);     // a slice this long: the process was stopped
 
 Clock::duration seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
@@ -127,7 +128,16 @@ struct Endpoints {
         hk(p, bus::topic::housekeeping),
         maneuver(p, bus::topic::maneuver),
         actuation(p, bus::topic::actuation),
-        ready(p, bus::topic::ready) {
+        ready(p, bus::topic::ready),
+        on_peer(p, [this](bus::PeerEvent event, const bus::PeerInfo& peer) {
+          playback.on_peer(event, peer);
+          if (!peer.identity || peer.identity->kind != bus::ParticipantKind::world) return;
+          std::lock_guard lock(world_mutex);
+          if (event != bus::PeerEvent::discovered)
+            lost_world = peer.key;
+          else if (lost_world == peer.key)
+            world_back = true;
+        }) {
     // Peers' NavState (DESIGN §4). Every peer's (PeerData::every_peer), read in their partitions sc/<peer>, so
     // our own sample never comes back to us (a self-match cost a delivery per step, measured in
     // bench/lockstep); or only the chief's (chief_only), read in sc/chief, where the chief in force writes:
@@ -203,6 +213,12 @@ struct Endpoints {
   bus::Writer<ffsim::ManeuverReport> maneuver;
   bus::Writer<ffsim::Actuation> actuation;
   bus::Writer<ffsim::Ready> ready;
+  // The world's participant lost and found again (it was stopped past the lease): our last Actuation, sent
+  // while it was unmatched (a volatile writer sends it to no one), goes out again.
+  std::mutex world_mutex;
+  std::optional<bus::ParticipantKey> lost_world;
+  std::atomic<bool> world_back{false};
+  const bus::PeerCallbackScope on_peer;  // last: a ground back after a partition gets our replay
 };
 }  // namespace
 
@@ -238,15 +254,25 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
   } end{o};
 
   std::uint64_t k = 0;
-  bool bound_fired = false;                 // a wall-clock bound of ours fired (a peer's data missing)
+  bool bound_fired = false;                  // a wall-clock bound of ours fired (a peer's data missing)
+  std::optional<ffsim::Actuation> last_act;  // our last step's, sent again to a world that was cut off
   std::optional<ffsim::NavState> last_nav;  // chief_only: our NavState(k − 1), republished if we become chief
   for (; k < cfg.steps && !stop; ++k) {
     const std::uint32_t self_id[] = {self};
     // The world may hold step k for the archive (back-pressure, DESIGN §4): meanwhile our replay goes on.
-    const auto frame_deadline = Clock::now() + 3 * member_timeout;
+    auto frame_deadline = Clock::now() + 3 * member_timeout;
     auto got_frame = inbox.frames.wait_for_all(self_id, k, std::min(frame_deadline, Clock::now() + kSlice),
                                                [&](std::uint32_t) { return inbox.dropped.load(); });
-    while (got_frame.samples.empty() && !inbox.dropped && !stop && Clock::now() < frame_deadline) {
+    for (auto last = Clock::now();
+         got_frame.samples.empty() && !inbox.dropped && !stop && Clock::now() < frame_deadline;) {
+      // A slice far longer than it should be: we were stopped (SIGSTOP), not the world silent. The silence
+      // was ours: the deadline is re-armed, so a world that dropped us meanwhile can say so (exit 3).
+      if (const auto now = Clock::now(); now - last > kStalled) frame_deadline = now + 3 * member_timeout;
+      last = Clock::now();
+      if (last_act && ep.actuation.matched() > 0 && ep.world_back.exchange(false)) {
+        spdlog::warn("the world is back: Actuation k={} again", last_act->step());
+        ep.actuation.write(*last_act);
+      }
       ep.playback.service(ep.playback_hk, ep.playback_nav, ep.playback_maneuver);
       got_frame = inbox.frames.wait_for_all(self_id, k, std::min(frame_deadline, Clock::now() + kSlice),
                                             [&](std::uint32_t) { return inbox.dropped.load(); });
@@ -326,6 +352,7 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     ffsim::Actuation act = wire::actuation(*out, stamp);
     act.bound_fired(bound_fired);
     ep.actuation.write(act);  // last: it ends our step
+    last_act = act;
     ep.playback.service(ep.playback_hk, ep.playback_nav, ep.playback_maneuver);
     inbox.frames.drop_before(k + 1);
     if (inbox.dropped) break;

@@ -71,27 +71,81 @@ class Decisions {
   std::map<std::uint32_t, std::vector<std::pair<std::uint32_t, std::uint64_t>>> guidance_;
 };
 
+// Whether this process was stopped (SIGSTOP, a host stall) lately: a thread ticks every 100 ms, and a tick
+// that took over a second means the whole process stood still. After such a gap the middleware's lease
+// checks fire before it hears from anyone again: the silence was ours, not the members' (issue 15 item 7).
+class StallWatch {
+ public:
+  StallWatch()
+      : thread_([this](std::stop_token stop) {
+          while (!stop.stop_requested()) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            const auto now = Clock::now();
+            if (now - Clock::time_point(Clock::duration(tick_.load())) > kGap)
+              woke_.store(now.time_since_epoch().count());
+            tick_.store(now.time_since_epoch().count());
+          }
+        }) {}
+  // Stopped within the last `window`, or now (the watch has not ticked since the gap yet).
+  bool recent(Clock::duration window) const {
+    const auto now = Clock::now();
+    return now - Clock::time_point(Clock::duration(tick_.load())) > kGap ||
+           now - Clock::time_point(Clock::duration(woke_.load())) < window;
+  }
+  static constexpr auto kGap = std::chrono::seconds(1);
+
+ private:
+  std::atomic<Clock::rep> tick_{Clock::now().time_since_epoch().count()};
+  std::atomic<Clock::rep> woke_{0};
+  std::jthread thread_;  // last: it uses the members above
+};
+
 // Members whose participant disappeared (DESIGN §4: dropped at once, not after the timeout). A spacecraft
 // lost is lost for good; the ground is lost while no ground participant is present (a restarted ground is a
 // new participant: DESIGN §6).
 class LostMembers {
  public:
-  void lose(const bus::PeerIdentity& who) {
+  // A spacecraft lost within kSuspect of a stall of ours is only suspect: lost if it is not found again
+  // within kSuspect.
+  static constexpr auto kSuspect = std::chrono::seconds(5);
+  explicit LostMembers(const StallWatch& stall) : stall_(stall) {}
+  void lose(const bus::PeerIdentity& who, const bus::ParticipantKey& key) {
     std::lock_guard lock(mutex_);
-    if (who.kind == bus::ParticipantKind::spacecraft) spacecraft_.insert(who.id);
+    if (who.kind == bus::ParticipantKind::spacecraft) {
+      if (stall_.recent(kSuspect)) {
+        suspect_.emplace(who.id, Clock::now());
+        spdlog::warn(
+            "sc {} participant lost right after this process stood still: lost unless it is back "
+            "within {} s",
+            who.id, std::chrono::duration<double>(kSuspect).count());
+      } else {
+        spacecraft_.insert(who.id);
+      }
+    }
     if (who.kind == bus::ParticipantKind::ground) {
+      lost_ground_ = key;
       grounds_present_ = std::max(0, grounds_present_ - 1);
       ground_ = grounds_present_ == 0;
     }
   }
-  void found(const bus::PeerIdentity& who) {
+  void found(const bus::PeerIdentity& who, const bus::ParticipantKey& key) {
     std::lock_guard lock(mutex_);
+    if (who.kind == bus::ParticipantKind::spacecraft) suspect_.erase(who.id);
     if (who.kind != bus::ParticipantKind::ground) return;
+    // The same participant lost and back (a partition, a stop past the lease); a restarted ground is another.
+    if (ground_ && lost_ground_ == key) ++ground_returns_;
     ++grounds_present_;
     ground_ = false;
   }
+  // How often a ground participant came back after the ground was lost.
+  int ground_returns() const {
+    std::lock_guard lock(mutex_);
+    return ground_returns_;
+  }
   bool spacecraft(std::uint32_t id) const {
     std::lock_guard lock(mutex_);
+    if (const auto it = suspect_.find(id); it != suspect_.end() && Clock::now() - it->second > kSuspect)
+      return true;
     return spacecraft_.contains(id);
   }
   bool ground() const {
@@ -100,10 +154,14 @@ class LostMembers {
   }
 
  private:
+  const StallWatch& stall_;
   mutable std::mutex mutex_;
   std::set<std::uint32_t> spacecraft_;
+  std::map<std::uint32_t, Clock::time_point> suspect_;  // lost right after a stall of ours: since when
   bool ground_ = false;
   int grounds_present_ = 0;
+  int ground_returns_ = 0;
+  std::optional<bus::ParticipantKey> lost_ground_;
 };
 
 bus::ParticipantOptions participant_options(const WorldNodeOptions& o) {
@@ -154,8 +212,9 @@ struct Endpoints {
         ready(participant),
         on_peer(participant, [this](bus::PeerEvent event, const bus::PeerInfo& info) {
           if (!info.identity) return;
-          if (event == bus::PeerEvent::discovered) return lost.found(*info.identity);
-          lost.lose(*info.identity);
+          playback.on_peer(event, info);
+          if (event == bus::PeerEvent::discovered) return lost.found(*info.identity, info.key);
+          lost.lose(*info.identity, info.key);
           actuations.wake();
           ground_steps.wake();
         }) {}
@@ -186,7 +245,8 @@ struct Endpoints {
   bus::StepBuffer<ffsim::Actuation> actuations;
   bus::StepBuffer<ffsim::GroundStep> ground_steps;
   Decisions decisions;
-  LostMembers lost;
+  StallWatch stall;
+  LostMembers lost{stall};
   // Every source's watermark, for the back-pressure (services/bus/backpressure.hpp).
   bus::WatermarkBoard watermarks;
   bus::Reader<ffsim::ArchiveWatermark> watermark_reader;
@@ -242,6 +302,7 @@ struct Membership {
   bool ground_present = false;
   std::uint32_t barrier_session = 1;        // the ground session the barrier waits for
   std::optional<std::uint64_t> readmit_at;  // a returned ground joins the barrier at this step
+  int ground_returns_seen = 0;              // LostMembers::ground_returns() taken into account
 
   void drop(std::uint32_t id, std::uint64_t k, std::uint8_t reason, WorldRunSummary& summary) {
     ffsim::DroppedMember d;
@@ -278,10 +339,15 @@ void apply_events(WorldCore& core, Endpoints& e, const scenario::Scenario& s, st
 void ground_barrier(Endpoints& e, Membership& m, const WorldNodeOptions& o, std::uint64_t period,
                     std::uint64_t k, Clock::duration member_timeout, WorldRunSummary& summary) {
   if (!m.ground_present && o.expect_ground && period > 0 && !m.readmit_at && !e.lost.ground()) {
-    if (const auto r = e.ready.ready_of({bus::ParticipantKind::ground, 0});
-        r && r->ground_session() > m.barrier_session) {
+    // A new session's Ready, or the same session's participant back after it was lost (the ground
+    // decides the steps it missed from the replay and catches up: ground_node.cpp).
+    const auto r = e.ready.ready_of({bus::ParticipantKind::ground, 0});
+    const int returns = e.lost.ground_returns();
+    const bool new_session = r && r->ground_session() > m.barrier_session;
+    if (new_session || returns > m.ground_returns_seen) {
       m.readmit_at = bus::ground_readmission_step(k, period);
-      m.barrier_session = r->ground_session();
+      if (new_session) m.barrier_session = r->ground_session();
+      m.ground_returns_seen = returns;
       spdlog::warn("ground session {} is back k={}: in the barrier from step {}", m.barrier_session, k,
                    *m.readmit_at);
     }
@@ -361,6 +427,24 @@ void hold_for_archive(Endpoints& e, const scenario::Scenario& s, const WorldNode
                std::chrono::duration<double>(Clock::now() - started).count());
 }
 
+// Every live spacecraft's Actuation of step k, bounded by the member timeout, which a stall of ours re-arms
+// (the members' silence while we stood still was ours). A lost participant ends the wait for it at once.
+bus::StepBuffer<ffsim::Actuation>::Gathered gather_actuations(Endpoints& e,
+                                                              const std::vector<std::uint32_t>& live,
+                                                              std::uint64_t k,
+                                                              Clock::duration member_timeout) {
+  const auto gone = [&](std::uint32_t id) { return e.lost.spacecraft(id); };
+  auto deadline = Clock::now() + member_timeout;
+  for (;;) {
+    const auto slice = std::min(deadline, Clock::now() + std::chrono::milliseconds(250));
+    auto g = e.actuations.wait_for_all(live, k, slice, gone);
+    const auto now = Clock::now();
+    if (g.missing.empty() || std::all_of(g.missing.begin(), g.missing.end(), gone)) return g;
+    if (e.stall.recent(member_timeout)) deadline = std::max(deadline, now + member_timeout);
+    if (now >= deadline) return g;
+  }
+}
+
 // Calls on_loop_end on every way out of run_world, before the endpoints and the participant go.
 struct LoopEnd {
   const WorldNodeOptions& o;
@@ -415,8 +499,7 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
     }
     e.truth.write(tf);
     e.playback_truth.keep(tf, k);
-    const auto gathered = e.actuations.wait_for_all(m.live, k, Clock::now() + member_timeout,
-                                                    [&](std::uint32_t id) { return e.lost.spacecraft(id); });
+    const auto gathered = gather_actuations(e, m.live, k, member_timeout);
     std::map<std::uint32_t, ThrustCommand> commands;
     for (const auto& [id, a] : gathered.samples) {
       commands[id] = wire::from_wire(a);
