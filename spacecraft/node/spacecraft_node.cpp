@@ -36,6 +36,38 @@ struct Decided {
   std::optional<ffsim::FormationGuidance> guidance;
 };
 
+// Whether this process stood still (SIGSTOP): a thread ticks every 100 ms and remembers the last tick that
+// took over a second, how long and when it ended (the world node has the same watch for its lease checks).
+class StallWatch {
+ public:
+  StallWatch()
+      : thread_([this](std::stop_token stop) {
+          auto tick = Clock::now();
+          while (!stop.stop_requested()) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            const auto now = Clock::now();
+            if (now - tick > kStalled) {
+              std::lock_guard lock(mutex_);
+              gap_ = now - tick;
+              woke_ = now;
+            }
+            tick = now;
+          }
+        }) {}
+  // The last stop of the process longer than `at_least` that ended within `window` of now, if any.
+  std::optional<Clock::duration> recent(Clock::duration at_least, Clock::duration window) const {
+    std::lock_guard lock(mutex_);
+    if (gap_ > at_least && Clock::now() - woke_ < window) return gap_;
+    return std::nullopt;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  Clock::duration gap_{0};
+  Clock::time_point woke_{};
+  std::jthread thread_;  // last: it uses the members above
+};
+
 // What the readers hand over, from the middleware's threads; the step loop takes it (DESIGN §4).
 struct Inbox {
   std::atomic<bool> dropped{false};  // a frame flagged `dropped` came from the world
@@ -253,6 +285,7 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     }
   } end{o};
 
+  const StallWatch stall;
   std::uint64_t k = 0;
   bool bound_fired = false;                  // a wall-clock bound of ours fired (a peer's data missing)
   std::optional<ffsim::Actuation> last_act;  // our last step's, sent again to a world that was cut off
@@ -261,13 +294,17 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     const std::uint32_t self_id[] = {self};
     // The world may hold step k for the archive (back-pressure, DESIGN §4): meanwhile our replay goes on.
     auto frame_deadline = Clock::now() + 3 * member_timeout;
+    Clock::duration stood_still{0};  // the longest stop of this process during the wait
     auto got_frame = inbox.frames.wait_for_all(self_id, k, std::min(frame_deadline, Clock::now() + kSlice),
                                                [&](std::uint32_t) { return inbox.dropped.load(); });
     for (auto last = Clock::now();
          got_frame.samples.empty() && !inbox.dropped && !stop && Clock::now() < frame_deadline;) {
       // A slice far longer than it should be: we were stopped (SIGSTOP), not the world silent. The silence
       // was ours: the deadline is re-armed, so a world that dropped us meanwhile can say so (exit 3).
-      if (const auto now = Clock::now(); now - last > kStalled) frame_deadline = now + 3 * member_timeout;
+      if (const auto now = Clock::now(); now - last > kStalled) {
+        frame_deadline = now + 3 * member_timeout;
+        stood_still = std::max(stood_still, now - last);
+      }
       last = Clock::now();
       if (last_act && ep.actuation.matched() > 0 && ep.world_back.exchange(false)) {
         spdlog::warn("the world is back: Actuation k={} again", last_act->step());
@@ -282,6 +319,17 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
       if (stop) {
         spdlog::warn("stopped while waiting for SensorFrame k={}", k);
         return end.code = 1;
+      }
+      // Silent past the member timeout ourselves, we were dropped (DESIGN §4), and the world, which may have
+      // ended meanwhile, had no way to tell us: the exit says the drop.
+      if (const auto g = stall.recent(member_timeout, 4 * member_timeout + std::chrono::seconds(1)))
+        stood_still = std::max(stood_still, *g);
+      if (stood_still > member_timeout) {
+        spdlog::warn(
+            "this process stood still {:.1f} s (past the member timeout) and no SensorFrame k={} came "
+            "within {} s after: dropped by the world, safe mode, exiting 3",
+            std::chrono::duration<double>(stood_still).count(), k, 3 * cfg.member_timeout_s);
+        return end.code = 3;
       }
       spdlog::error("no SensorFrame k={} within {} s: the world is gone", k, 3 * cfg.member_timeout_s);
       return end.code = 1;
