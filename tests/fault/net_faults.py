@@ -121,10 +121,15 @@ def partition():
                         f"chief rows {chief_rows}/{steps}")
             what = f"deputy (sc 2) link down {down_s} s"
         else:
+            # A cut-off ground must not decide steps on no telemetry (it once ran ahead of the world to
+            # k = 37440, archiving hundreds of chief_refused events): no decision event past the world's last step.
+            ahead = F.query(run.archive, "SELECT COUNT(*) FROM event WHERE source = 'ground' AND step > "
+                            "(SELECT MAX(step) FROM step_status)", 0)
             ok = (reached and run.code is not None and (run.code != 0 or gaps == "complete") and lost == 0
-                  and dups == 0 and absent > 0)
-            expected = "ground skipped while absent; run ends; any row lost is said (exit != 0)"
-            measured = f"exit {run.code}; ground absent {absent} steps; {gaps}; first error: " + (
+                  and dups == 0 and absent > 0 and ahead == 0)
+            expected = ("ground skipped while absent; run ends; any row lost is said (exit != 0); no ground "
+                        "decision past the world's steps")
+            measured = f"exit {run.code}; ground absent {absent} steps; ground events ahead {ahead}; {gaps}; first error: " + (
                 errors[0] if errors else "none")
             what = f"ground link down {down_s} s"
         ok_all &= ok
