@@ -115,9 +115,13 @@ class FirstStatus {
     step_ = step;
     cv_.notify_all();
   }
-  bool wait(std::chrono::milliseconds timeout, std::uint64_t& step) {
+  // Bounded by `timeout`, and by `stop` (SIGTERM is honoured during the wait).
+  bool wait(std::chrono::milliseconds timeout, std::uint64_t& step, const std::atomic<bool>& stop) {
+    const auto until = std::chrono::steady_clock::now() + timeout;
     std::unique_lock lock(mutex_);
-    if (!cv_.wait_for(lock, timeout, [&] { return step_.has_value(); })) return false;
+    while (!step_ && !stop && std::chrono::steady_clock::now() < until)
+      cv_.wait_for(lock, std::chrono::milliseconds(100), [&] { return step_.has_value(); });
+    if (!step_) return false;
     step = *step_;
     return true;
   }
@@ -138,7 +142,13 @@ struct Receipts {
   std::atomic<std::uint64_t> rejected{0};  // ill formed or out of range (the first few are logged)
   IntakeLimits limits;                     // set before the readers exist
   FirstStatus first_status;
-  mutable std::mutex mutex;  // guards everything below
+  // The world has begun step `reached` (its StepStatus of reached − 1 is in): a decision step is never
+  // decided before the world reaches it, whatever telemetry is (not) there.
+  std::atomic<std::uint64_t> reached{0};
+  std::atomic<std::chrono::steady_clock::rep> last_status_at{0};  // steady_clock time of the last StepStatus
+  std::atomic<bool> world_lost{false};                            // the world's participant left
+  std::atomic<bool> peer_returned{false};  // a source's participant came back: watermarks go out again
+  mutable std::mutex mutex;                // guards everything below
   std::set<std::pair<std::uint64_t, std::uint32_t>> hk_seen, nav_seen;
   std::set<std::uint32_t> lost;
   std::vector<std::uint32_t> live;
@@ -149,11 +159,18 @@ struct Receipts {
     set.insert({step, id});
   }
   // Decision barrier (DESIGN §4): Housekeeping and NavState of step k from every live spacecraft.
+  // Not complete before the world reached step k, nor when no live spacecraft is present (every one lost:
+  // nothing was received, and deciding would run ahead of the run on no telemetry).
   bool step_complete(std::uint64_t k) const {
+    if (k > reached.load()) return false;
     std::lock_guard lock(mutex);
-    for (auto id : live)
-      if (!lost.contains(id) && (!hk_seen.contains({k, id}) || !nav_seen.contains({k, id}))) return false;
-    return true;
+    bool any = false;
+    for (auto id : live) {
+      if (lost.contains(id)) continue;
+      if (!hk_seen.contains({k, id}) || !nav_seen.contains({k, id})) return false;
+      any = true;
+    }
+    return any;
   }
   void forget_before(std::uint64_t k) {
     std::lock_guard lock(mutex);
@@ -218,6 +235,8 @@ inline auto on_status(Receipts& rx) {
       std::lock_guard lock(rx.mutex);
       rx.live = st.live_ids();
     }
+    if (st.step() + 1 > rx.reached.load()) rx.reached = st.step() + 1;
+    rx.last_status_at = std::chrono::steady_clock::now().time_since_epoch().count();
     rx.first_status.set(st.step());
     rx.inbox.push(st, true);
   };
