@@ -30,6 +30,7 @@
 #include "services/bus/endpoint.hpp"
 #include "services/bus/identity.hpp"
 #include "services/bus/reflect/well_formed.hpp"
+#include "services/bus/rejection.hpp"
 
 namespace ffsim::ground {
 
@@ -186,10 +187,7 @@ struct Receipts {
   // Counts and logs (the first few) a sample the limits reject; true when it is one.
   template <class T>
   bool reject(const char* topic, const T& x) {
-    const auto f = limits.fault(x);
-    if (!f) return false;
-    if (++rejected <= 10) spdlog::warn("{} sample rejected: {}", topic, *f);
-    return true;
+    return bus::count_rejection(topic, limits.fault(x), rejected);
   }
   std::vector<std::uint32_t> live_ids() const {
     std::lock_guard lock(mutex);

@@ -10,19 +10,16 @@
 #include "astro/packed_covariance.hpp"
 
 #include "services/bus/reflect/well_formed.hpp"
+#include "services/bus/rejection.hpp"
 
 namespace ffsim::fsw {
 namespace {
-constexpr std::uint32_t kLoggedRejections = 10;
-
 bool from_ground(const bus::SampleOrigin& origin) {
   return bus::spoken_by(origin, bus::ParticipantKind::ground, 0);
 }
 
 bool rejected(const char* topic, const std::optional<std::string>& fault, Inbox& in) {
-  if (!fault) return false;
-  if (++in.rejected <= kLoggedRejections) spdlog::warn("{} sample rejected: {}", topic, *fault);
-  return true;
+  return bus::count_rejection(topic, fault, in.rejected);
 }
 
 std::optional<std::string> no_member(const IntakeLimits& limits, const char* what, std::uint32_t id) {
@@ -67,6 +64,25 @@ std::optional<std::string> no_relative_state(const std::array<double, 3>& r, con
          " m/s is no formation's";
 }
 
+// A range beyond 10^5 km or a range rate beyond 20 km/s is no inter-satellite link's measurement.
+template <class Link>
+std::optional<std::string> no_link(const Link& l) {
+  if (!l.valid() || (l.range_m() >= 0.0 && l.range_m() <= 1.0e8 && std::abs(l.range_rate_mps()) <= 2.0e4))
+    return std::nullopt;
+  return "link to " + std::to_string(l.to_id()) + ": range " + std::to_string(l.range_m()) + " m, rate " +
+         std::to_string(l.range_rate_mps()) + " m/s is no link's";
+}
+
+// A peer's range bias and last burn enter our filters: a bias past 10 km or a burn past 1 km/s is no
+// spacecraft's (a bias of −3·10^231 m made the relative estimator publish NaN: fuzz_spacecraft_intake).
+std::optional<std::string> no_peer_terms(const ffsim::NavState& n) {
+  const auto& dv = n.burn_dv_lvlh_mps();
+  if (std::abs(n.range_bias_m()) <= 1.0e4 &&
+      std::sqrt(dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]) <= 1.0e3)
+    return std::nullopt;
+  return "range bias " + std::to_string(n.range_bias_m()) + " m or burn is no spacecraft's";
+}
+
 // A step past the run, or a time that is not the step's (t_k = k·dt): the filters propagate to t, so a time
 // far off would hold the step loop (found by fuzz_spacecraft_intake).
 std::optional<std::string> past_the_run(const IntakeLimits& limits, std::uint64_t step, double t) {
@@ -96,8 +112,10 @@ void take_sensor_frame(const ffsim::SensorFrame& f, const bus::SampleOrigin& ori
   if (!fault && f.gnss().valid()) fault = no_orbit("GNSS fix", f.gnss().pos_eci_m(), f.gnss().vel_eci_mps());
   for (const auto id : f.live_ids())
     if (!fault) fault = no_member(limits, "live id", id);
-  for (const auto& r : f.ranging())
+  for (const auto& r : f.ranging()) {
     if (!fault) fault = no_member(limits, "ranging to_id", r.to_id());
+    if (!fault) fault = no_link(r);
+  }
   if (!fault && f.chief_id() != 0) fault = no_member(limits, "chief_id", f.chief_id());
   if (rejected("sensor frame", fault, in)) return;
   if (f.dropped()) {
@@ -145,6 +163,9 @@ void take_nav(const ffsim::NavState& n, const bus::SampleOrigin& origin, const I
     fault = no_orbit("raw GNSS fix", n.raw_gnss().pos_eci_m(), n.raw_gnss().vel_eci_mps());
   if (!fault && n.abs_valid()) fault = no_orbit("absolute estimate", n.abs_pos_eci_m(), n.abs_vel_eci_mps());
   if (!fault && n.abs_valid()) fault = no_covariance("absolute covariance", n.abs_cov());
+  for (const auto& l : n.links())
+    if (!fault) fault = no_link(l);
+  if (!fault) fault = no_peer_terms(n);
   if (!fault && n.rel_valid()) fault = no_relative_state(n.rel_pos_lvlh_m(), n.rel_vel_lvlh_mps());
   if (!fault && n.rel_valid()) fault = no_covariance("relative covariance", n.rel_cov());
   if (rejected("nav state", fault, in)) return;

@@ -8,20 +8,16 @@
 
 #include "astro/force/thrust.hpp"
 #include "services/bus/reflect/well_formed.hpp"
+#include "services/bus/rejection.hpp"
 
 namespace ffsim::world {
 namespace {
-constexpr std::uint64_t kLoggedRejections = 10;
-
 bool from_ground(const bus::SampleOrigin& origin) {
   return bus::spoken_by(origin, bus::ParticipantKind::ground, 0);
 }
 
-// Counts and logs (the first few) a rejected sample; true when `fault` is one.
 bool rejected(const char* topic, const std::optional<std::string>& fault, IntakeCounts& counts) {
-  if (!fault) return false;
-  if (++counts.rejected <= kLoggedRejections) spdlog::warn("{} sample rejected: {}", topic, *fault);
-  return true;
+  return bus::count_rejection(topic, fault, counts.rejected);
 }
 
 std::optional<std::string> out_of_range(const IntakeLimits& limits, std::uint32_t sc_id, std::uint64_t step) {
