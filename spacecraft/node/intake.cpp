@@ -110,6 +110,7 @@ void take_sensor_frame(const ffsim::SensorFrame& f, const bus::SampleOrigin& ori
   auto fault = reflect::ill_formed(f);
   if (!fault) fault = past_the_run(limits, f.step(), f.t());
   if (!fault && f.gnss().valid()) fault = no_orbit("GNSS fix", f.gnss().pos_eci_m(), f.gnss().vel_eci_mps());
+  if (!fault && f.gnss().valid()) fault = past_the_run(limits, f.step(), f.gnss().t());  // the fix's own time
   for (const auto id : f.live_ids())
     if (!fault) fault = no_member(limits, "live id", id);
   for (const auto& r : f.ranging()) {
@@ -161,6 +162,7 @@ void take_nav(const ffsim::NavState& n, const bus::SampleOrigin& origin, const I
   if (!fault) fault = past_the_run(limits, n.step(), n.t());
   if (!fault && n.raw_gnss().valid())
     fault = no_orbit("raw GNSS fix", n.raw_gnss().pos_eci_m(), n.raw_gnss().vel_eci_mps());
+  if (!fault && n.raw_gnss().valid()) fault = past_the_run(limits, n.step(), n.raw_gnss().t());
   if (!fault && n.abs_valid()) fault = no_orbit("absolute estimate", n.abs_pos_eci_m(), n.abs_vel_eci_mps());
   if (!fault && n.abs_valid()) fault = no_covariance("absolute covariance", n.abs_cov());
   for (const auto& l : n.links())
