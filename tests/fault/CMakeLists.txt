@@ -14,6 +14,6 @@ ffsim_add_fault_test(fault_net_impair 300 net_faults.py impair)
 ffsim_add_fault_test(fault_partition 200 net_faults.py partition)
 ffsim_add_fault_test(fault_disk_full 120 disk_full.py)
 ffsim_add_fault_test(fault_kill_roles 600 kill_roles.py 20 15)
-# Fails while services/bus/recorder.hpp drops samples older than recorder.max_steps (issue 15 item 1).
+# Rows lost must be 0: back-pressure (services/bus/backpressure.hpp) holds the lockstep instead of dropping.
 ffsim_add_fault_test(fault_ground_kill_full_speed 720 ground_kill_full_speed.py 1 2 3)
 ffsim_add_fault_test(fault_soak 400 soak.py)

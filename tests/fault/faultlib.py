@@ -24,11 +24,17 @@ PER_SC_TABLES = ["housekeeping", "nav_state", "truth_state"]
 _started = []  # Popen objects this test started: stopped at exit
 
 # Inside tests/support/isolated.sh (a private mount namespace, propagation private) the test's files go to a
-# tmpfs over /tmp that only this namespace sees: they vanish with it, even when CTest kills the test.
+# tmpfs that only this namespace sees, mounted on <build>/fault-tmp and made TMPDIR for the test and every
+# process it starts: they vanish with it, even when CTest kills the test. Not over /tmp itself: the source or
+# build tree may live there (a CI clone).
 if (os.environ.get("FFSIM_ISOLATED") == "1" and os.environ.get("FFSIM_FAULT_KEEP") != "1"
         and os.environ.get("FFSIM_FAULT_TMP") != "1"):
-    subprocess.run(["mount", "-t", "tmpfs", "-o", "size=4g,mode=1777", "ffsim-fault-tmp", "/tmp"], check=True)
+    _tmp = os.path.join(os.environ.get("FFSIM_BINARY_DIR", os.path.join(SOURCE, "build")), "fault-tmp")
+    os.makedirs(_tmp, exist_ok=True)
+    subprocess.run(["mount", "-t", "tmpfs", "-o", "size=4g,mode=1777", "ffsim-fault-tmp", _tmp], check=True)
     os.environ["FFSIM_FAULT_TMP"] = "1"
+    os.environ["TMPDIR"] = _tmp
+    tempfile.tempdir = _tmp
 
 
 def _stop_all():
