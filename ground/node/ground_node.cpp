@@ -389,6 +389,12 @@ GroundRunSummary run_ground(const scenario::Scenario& s, const GroundNodeOptions
   (void)ep.reply.wait_for_acknowledgments(std::chrono::milliseconds(500));
   drain(std::chrono::milliseconds(0));
   publish_watermarks(archive.commit());
+  // The sources wait for this final watermark before they judge what is archived (honest ends, DESIGN §6): it
+  // is delivered, repairs included, before our participant goes (on an impaired link a first send can be lost
+  // or late, and the repair needs the writer alive: fault suite, delay and jitter cases).
+  if (!ep.watermark.wait_for_acknowledgments(
+          std::chrono::duration_cast<std::chrono::milliseconds>(member_timeout)))
+    spdlog::warn("final watermark not acknowledged by every source within {} s", s.lockstep.member_timeout_s);
   // run_info.deterministic (written 1 at the start): 0 once the world said a wall-clock bound fired, or one
   // of the ground's own did (an acknowledgment wait, the tail drain).
   if (!ledger.world_deterministic() || !ground_in_time) {

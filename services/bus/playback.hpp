@@ -25,6 +25,15 @@
 
 namespace ffsim::bus {
 
+// How long a source waits at the end for the ground's final watermark (PlaybackSource::settle): the ground
+// writes it only after its own tail wait (up to one member timeout, for the last samples of every source) and
+// its operator-reply wait (0.5 s), so one member timeout was too short on an impaired network (fault suite:
+// jitter and duplication cases, tables complete but "not archived" reported).
+template <class Duration>
+Duration final_watermark_wait(Duration member_timeout) {
+  return 2 * member_timeout + std::chrono::duration_cast<Duration>(std::chrono::seconds(1));
+}
+
 template <class T>
 class PlaybackChannel {
  public:

@@ -334,7 +334,8 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
   }
   // Honest end (DESIGN §6): what the ground's last watermark does not cover is not in the archive.
   if (o.expect_ground) {
-    ep.playback.settle(Clock::now() + member_timeout, ep.playback_hk, ep.playback_nav, ep.playback_maneuver);
+    ep.playback.settle(Clock::now() + bus::final_watermark_wait(member_timeout), ep.playback_hk,
+                       ep.playback_nav, ep.playback_maneuver);
     for (const auto& [name, lost] : {std::pair{"housekeeping", ep.playback_hk.unarchived()},
                                      std::pair{"nav", ep.playback_nav.unarchived()},
                                      std::pair{"maneuver", ep.playback_maneuver.unarchived()}}) {

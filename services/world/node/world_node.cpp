@@ -481,7 +481,8 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
   }
   // Honest end (DESIGN §6): what the ground's last watermark does not cover is not in the archive.
   if (o.expect_ground) {
-    e.playback.settle(Clock::now() + member_timeout, e.playback_truth, e.playback_status);
+    e.playback.settle(Clock::now() + bus::final_watermark_wait(member_timeout), e.playback_truth,
+                      e.playback_status);
     for (const auto& [name, lost] : {std::pair{"truth", e.playback_truth.unarchived()},
                                      std::pair{"step status", e.playback_status.unarchived()}}) {
       if (lost.count == 0) continue;
