@@ -46,6 +46,8 @@ struct ThrustCommand {
 class WorldCore {
  public:
   static Result<std::unique_ptr<WorldCore>> create(const scenario::Scenario& scenario);
+  // The core keeps a reference to the scenario: a temporary would dangle (found by ASan in a test).
+  static Result<std::unique_ptr<WorldCore>> create(scenario::Scenario&&) = delete;
 
   double t_s() const { return t_s_; }
   std::uint64_t step() const { return step_; }

@@ -53,6 +53,7 @@ scenario::Scenario two_body_scenario() {
   return s;
 }
 
+std::unique_ptr<WorldCore> make_core(scenario::Scenario&&) = delete;  // the core keeps a reference
 std::unique_ptr<WorldCore> make_core(const scenario::Scenario& s) {
   auto core = WorldCore::create(s);
   EXPECT_TRUE(core.has_value()) << (core ? "" : core.error().message);
@@ -97,7 +98,8 @@ TEST(WorldCore, ImpulseChangesTheTruthVelocityByTheDvInTheSpacecraftLvlh) {
 }
 
 TEST(WorldCore, DroppedSpacecraftIsNeitherPropagatedNorSensed) {
-  auto core = make_core(two_body_scenario());
+  const auto s = two_body_scenario();  // outlives the core, which keeps a reference to it
+  auto core = make_core(s);
   const auto frozen = core->truth(2);
   const std::vector<std::uint32_t> only_one{1};
   for (int k = 0; k < 3; ++k) {
@@ -111,7 +113,7 @@ TEST(WorldCore, DroppedSpacecraftIsNeitherPropagatedNorSensed) {
   EXPECT_EQ(core->truth(2).mass_kg, frozen.mass_kg);  // its command was not executed either
   EXPECT_NE(core->truth(1).state.pos_eci_m, circular().pos_eci_m);
   // While both are live each ranges to the other.
-  auto both = make_core(two_body_scenario());
+  auto both = make_core(s);
   const auto sensed = both->sensors(1, kBoth);
   ASSERT_EQ(sensed.links.size(), 1u);
   EXPECT_EQ(sensed.links[0].to_id, 2u);
