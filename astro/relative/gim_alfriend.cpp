@@ -64,7 +64,7 @@ Result<Mat6> GimAlfriendModel::element_jacobian(double t_ref, double t) const {
   Mat6 j;
   for (int k = 0; k < 6; ++k) {
     const double h = k == 0 ? 1e-7 * cref->a_m : 1e-7;
-    Vec6 col;
+    Vec6 plus = Vec6::Zero(), minus = Vec6::Zero();  // the relative state at +h and at −h
     for (int sgn : {1, -1}) {
       NonsingularElements d = *cref;
       double* fld[6] = {&d.a_m, &d.theta_rad, &d.i_rad, &d.q1, &d.q2, &d.raan_rad};
@@ -79,9 +79,9 @@ Result<Mat6> GimAlfriendModel::element_jacobian(double t_ref, double t) const {
       if (!dt) return tl::unexpected(dt.error());
       auto x = relative_state(*ct, *dt);
       if (!x) return tl::unexpected(x.error());
-      col = sgn > 0 ? *x : Vec6(col - *x);
+      (sgn > 0 ? plus : minus) = *x;
     }
-    j.col(k) = col / (2.0 * h);
+    j.col(k) = (plus - minus) / (2.0 * h);
   }
   return j;
 }
