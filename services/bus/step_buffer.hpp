@@ -29,17 +29,19 @@ class StepBuffer {
     std::vector<std::uint32_t> missing;                // ids still absent when the wait ended
   };
 
-  // Stores a sample; a second sample for the same (id, step) replaces the first.
-  void put(std::uint32_t id, std::uint64_t step, T sample) {
+  // Stores a sample; a second sample for the same (id, step) replaces the first. False: the step is before
+  // the floor (drop_before), and the sample is not kept.
+  bool put(std::uint32_t id, std::uint64_t step, T sample) {
     bool complete = false;
     {
       std::lock_guard lock(mutex_);
-      if (step < floor_) return;
+      if (step < floor_) return false;
       const bool fresh = samples_.insert_or_assign(Key{step, id}, std::move(sample)).second;
       if (fresh && waiting_ && step == want_step_ && std::find(want_.begin(), want_.end(), id) != want_.end())
         complete = --want_missing_ == 0;
     }
     if (complete) changed_.notify_all();
+    return true;
   }
 
   // Wakes waiters so that they re-evaluate their give-up predicate (e.g. after a member was dropped).

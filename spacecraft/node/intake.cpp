@@ -122,8 +122,8 @@ void take_sensor_frame(const ffsim::SensorFrame& f, const bus::SampleOrigin& ori
   if (f.dropped()) {
     in.dropped = true;
     in.frames.wake();
-  } else {
-    in.frames.put(limits.self, f.step(), f);
+  } else if (!in.frames.put(limits.self, f.step(), f)) {
+    in.frame_again = f.step();  // a step we answered: the world did not get our Actuation (world_node.cpp)
   }
 }
 

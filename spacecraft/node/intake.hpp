@@ -34,6 +34,8 @@ struct Inbox {
   std::atomic<std::uint32_t> foreign{0};
   std::atomic<std::uint32_t> rejected{0};  // ill formed or out of range (the first few are logged)
   bus::StepBuffer<ffsim::SensorFrame> frames;
+  static constexpr std::uint64_t kNoStep = ~std::uint64_t{0};
+  std::atomic<std::uint64_t> frame_again{kNoStep};  // a SensorFrame came again for a step already stepped
   bus::StepBuffer<ffsim::NavState> navs;
   std::mutex mutex;
   std::map<std::uint32_t, ffsim::ChiefAssignment> chiefs;      // by epoch

@@ -225,6 +225,11 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
         spdlog::warn("the world is back: Actuation k={} again", last_act->step());
         ep.actuation.write(*last_act);
       }
+      // The world asks again for a step we answered (our Actuation went to no one): the same answer.
+      if (last_act && inbox.frame_again.exchange(Inbox::kNoStep) == last_act->step()) {
+        spdlog::warn("the world asks again for k={}: Actuation k={} again", last_act->step(), last_act->step());
+        ep.actuation.write(*last_act);
+      }
       ep.playback.service(ep.playback_hk, ep.playback_nav, ep.playback_maneuver);
       got_frame = inbox.frames.wait_for_all(self_id, k, std::min(frame_deadline, Clock::now() + kSlice),
                                             [&](std::uint32_t) { return inbox.dropped.load(); });

@@ -11,8 +11,17 @@
 #                            chief runs to the end. The ground partitioned: the world skips it (`ground_absent`)
 #                            and the run reaches its end; the ground's rows of the gap come back only if it
 #                            hears the sources' playback, and any loss must be said (exit non-zero).
+#                            Then the world stopped (SIGSTOP) 3 s while its link to the deputy is cut both ways
+#                            for 5 s (past the 2 s lease, inside a 10 s member timeout): the world wakes, holds
+#                            the deputy only suspect (lost right after a stall of its own), writes its
+#                            SensorFrame to no one (the two participants have lost each other; a volatile writer
+#                            keeps nothing for a reader that matches later), and finds it again. Expected: the
+#                            world asks again (its SensorFrame again), the deputy is not dropped, the run
+#                            completes (exit 0, complete tables). (Found under ASan: a run whose world stalled
+#                            dropped three members by timeout.)
 import hashlib
 import os
+import signal
 import sys
 import time
 
@@ -83,21 +92,32 @@ def impair():
 def partition():
     steps, realtime, timeout_s, down_s = 300, 20, 3, 6
     rows, ok_all = [], True
-    for victim in sys.argv[2:] or ("sc3", "ground"):
+    for victim in sys.argv[2:] or ("sc3", "ground", "stall+cut"):
+        one_way = victim == "stall+cut"
         d = F.tmpdir("part")
         net = netsim.Network(d, ROLES)
         net.start_switch(seed=7)
+        case_timeout_s, case_down_s = (10, 5) if one_way else (timeout_s, down_s)
         run = F.Run(d, F.scenario(d, n=N), ["--set", f"duration_s={steps}", "--set",
-                                            f"lockstep.member_timeout_s={timeout_s}", "--realtime", str(realtime),
-                                            "--multi-host", "--qos", net.qos()], bin_dir=net.bin)
-        run.pids()
+                                            f"lockstep.member_timeout_s={case_timeout_s}", "--realtime",
+                                            str(realtime), "--multi-host", "--qos", net.qos()], bin_dir=net.bin)
+        pids = run.pids()
         reached = F.wait_step(run.archive, 60, 60, run.proc)
         at = F.committed_step(run.archive)
         snap = F.snapshot(run.archive, at)
-        net.link(victim, False)
-        t_down = time.monotonic()
-        time.sleep(down_s)
-        net.link(victim, True)
+        if one_way:
+            net.cut("world", "sc3", True)
+            net.cut("sc3", "world", True)
+            os.kill(pids["world"], signal.SIGSTOP)
+            time.sleep(3)
+            os.kill(pids["world"], signal.SIGCONT)
+            time.sleep(case_down_s - 3)
+            net.cut("world", "sc3", False)
+            net.cut("sc3", "world", False)
+        else:
+            net.link(victim, False)
+            time.sleep(case_down_s)
+            net.link(victim, True)
         run.wait(steps / realtime + 90)
         net.stop_switch()
         net.close()
@@ -111,7 +131,16 @@ def partition():
         dups = F.duplicates(run.archive)
         errors = [l.split("]")[-1].strip()[:90] for l in out.splitlines() if "[error]" in l]
         gaps = ", ".join(f"{t} -{m}" for t, m in missing.items() if m) or "complete"
-        if victim == "sc3":
+        if one_way:
+            asked = sum("its SensorFrame again" in l for l in out.splitlines())
+            lost_world = any("[sc-2]" in l and "the world is back" in l for l in out.splitlines())
+            ok = reached and run.code == 0 and drops == "none" and gaps == "complete" and lost == 0 and dups == 0
+            expected = "the world asks again; deputy not dropped; exit 0, complete tables"
+            measured = (f"exit {run.code}; dropped {drops}; the world asked again {asked} times; deputy "
+                        f"{'lost and found the world' if lost_world else 'did not lose the world'}; {gaps}")
+            what = (f"world stopped 3 s, its link to the deputy (sc 2) cut both ways {case_down_s} s, member "
+                    f"timeout {case_timeout_s} s")
+        elif victim == "sc3":
             chief_rows = F.query(run.archive, "SELECT COUNT(*) FROM housekeeping WHERE sc_id = 1", 0)
             exited3 = any("sc-2" in e and "exited with 3" in e for e in errors)
             ok = (reached and run.code not in (None, 0) and "sc=2" in drops and exited3 and chief_rows == steps

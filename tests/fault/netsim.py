@@ -3,7 +3,8 @@
 # - every role (world, ground, each spacecraft) runs in a network namespace of its own, whose only link is a
 #   tun device `tun0` at 198.51.100.<k>/24 (TEST-NET-2; no default route, nothing leaves the test's namespace);
 # - a user-space switch (`netsim.py switch`, below) holds every tun0 and forwards each IPv4 packet to the tun0
-#   of its destination address, after netem's impairments: loss, delay, jitter, duplication and reordering;
+#   of its destination address, after netem's impairments: loss, delay, jitter, duplication and reordering,
+#   and one-way cuts (every packet from one role to another dropped: Network.cut);
 # - `ffsim run` is run from a copy of the ffsim binary whose sibling ffsim-world/-ground/-spacecraft are
 #   wrappers that exec the real program in its role's namespace (nsenter: same pid, so `ffsim run` supervises,
 #   kills and restarts as ever) with its own Fast DDS profile: UDPv4 only on its tun0 address (no SHM: between
@@ -143,8 +144,21 @@ class Network:
     def link(self, role, up):
         sh(self.holders[role], "ip", "link", "set", "tun0", "up" if up else "down")
 
+    def cut(self, src, dst, on):
+        """Drops every packet from role src to role dst (one way) while on; the switch re-reads it at once."""
+        path = os.path.join(self.dir, "switch.json.cuts")
+        pairs = set(open(path).read().split("\n")) - {""} if os.path.exists(path) else set()
+        (pairs.add if on else pairs.discard)(f"{src} {dst}")
+        with open(path + ".tmp", "w") as f:
+            f.write("".join(p + "\n" for p in sorted(pairs)))
+        os.replace(path + ".tmp", path)
+
     def qos(self):
         return os.path.join(self.dir, "world.xml")  # any existing file: each wrapper passes its role's own
+
+
+def by_addr_of(cfg, role):
+    return bytes(int(x) for x in cfg["addr"][role].split("."))
 
 
 def switch(cfg_path):
@@ -170,7 +184,9 @@ def switch(cfg_path):
         os.close(ns)
         fds[fd] = role
         by_addr[bytes(int(x) for x in cfg["addr"][role].split("."))] = fd
-    stats = {"in": 0, "dropped": 0, "duplicated": 0, "reordered": 0, "out": 0, "unroutable": 0}
+    # One-way cuts ("src dst" role pairs, a line each), re-read when the file changes (Network.cut).
+    cut_path, cut_mtime, cuts = cfg_path + ".cuts", None, set()
+    stats = {"in": 0, "dropped": 0, "duplicated": 0, "reordered": 0, "out": 0, "unroutable": 0, "cut": 0}
     running = [True]
     signal.signal(signal.SIGTERM, lambda *_: running.__setitem__(0, False))
     queue, seq = [], 0
@@ -181,6 +197,17 @@ def switch(cfg_path):
             ready, _, _ = select.select(list(fds), [], [], min(timeout, 0.2))
         except InterruptedError:
             continue
+        try:
+            mtime = os.stat(cut_path).st_mtime_ns
+        except OSError:
+            mtime = None
+        if mtime != cut_mtime:
+            cut_mtime, cuts = mtime, set()
+            if mtime is not None:
+                for line in open(cut_path):
+                    if line.split():
+                        src, dst = line.split()
+                        cuts.add((by_addr_of(cfg, src), by_addr_of(cfg, dst)))
         now = time.monotonic()
         for fd in ready:
             try:
@@ -193,6 +220,9 @@ def switch(cfg_path):
             out = by_addr.get(pkt[16:20])
             if out is None:
                 stats["unroutable"] += 1
+                continue
+            if (pkt[12:16], pkt[16:20]) in cuts:
+                stats["cut"] += 1
                 continue
             if rng.random() < loss:
                 stats["dropped"] += 1

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -353,12 +354,18 @@ void hold_for_archive(Endpoints& e, const scenario::Scenario& s, const WorldNode
 
 // Every live spacecraft's Actuation of step k, bounded by the member timeout, which a stall of ours re-arms
 // (the members' silence while we stood still was ours). A lost participant ends the wait for it at once.
-bus::StepBuffer<ffsim::Actuation>::Gathered gather_actuations(Endpoints& e,
-                                                              const std::vector<std::uint32_t>& live,
-                                                              std::uint64_t k,
-                                                              Clock::duration member_timeout) {
+// A member still silent after kAskAgain gets its SensorFrame k again (DESIGN §4): a frame written while the
+// two participants had lost each other (a lease that ran out under load, then discovery again) went to no
+// one, since a volatile writer keeps nothing for a reader that matches later. A member that had already
+// answered repeats its Actuation k (spacecraft_node.cpp); a repeat replaces the same (id, step), so a
+// normal run is unchanged.
+constexpr auto kAskAgain = std::chrono::seconds(1);
+bus::StepBuffer<ffsim::Actuation>::Gathered gather_actuations(
+    Endpoints& e, const std::vector<std::uint32_t>& live, std::uint64_t k,
+    const std::map<std::uint32_t, ffsim::SensorFrame>& frames, Clock::duration member_timeout) {
   const auto gone = [&](std::uint32_t id) { return e.lost.spacecraft(id); };
-  auto deadline = Clock::now() + member_timeout;
+  const auto started = Clock::now();
+  auto deadline = started + member_timeout, asked_at = started;
   for (;;) {
     const auto slice = std::min(deadline, Clock::now() + std::chrono::milliseconds(250));
     auto g = e.actuations.wait_for_all(live, k, slice, gone);
@@ -367,6 +374,14 @@ bus::StepBuffer<ffsim::Actuation>::Gathered gather_actuations(Endpoints& e,
     if (e.stall.stalled_now() || e.stall.ended_within(member_timeout))
       deadline = std::max(deadline, now + member_timeout);
     if (now >= deadline) return g;
+    if (now - asked_at < kAskAgain) continue;
+    asked_at = now;
+    for (const auto id : g.missing) {
+      if (gone(id) || e.sensors.at(id)->matched() == 0) continue;
+      spdlog::warn("no Actuation k={} from sc {} after {:.1f} s: its SensorFrame again", k, id,
+                   std::chrono::duration<double>(now - started).count());
+      e.sensors.at(id)->write(frames.at(id));
+    }
   }
 }
 
@@ -417,14 +432,16 @@ WorldRunSummary run_world(const scenario::Scenario& s, const WorldNodeOptions& o
     ffsim::TruthFrame tf;
     tf.step(k);
     tf.t(t);
+    std::map<std::uint32_t, ffsim::SensorFrame> frames;
     for (auto id : m.live) {
       const wire::FrameStamp stamp{k, t, chief.first, chief.second, e.decisions.guidance_version_at(id, k)};
-      e.sensors.at(id)->write(wire::to_wire(core.sensors(id, m.live), stamp, m.live));
+      const auto& frame = frames[id] = wire::to_wire(core.sensors(id, m.live), stamp, m.live);
+      e.sensors.at(id)->write(frame);
       tf.spacecraft().push_back(wire::to_wire(core.truth(id), k, t));
     }
     e.truth.write(tf);
     e.playback_truth.keep(tf, k);
-    const auto gathered = gather_actuations(e, m.live, k, member_timeout);
+    const auto gathered = gather_actuations(e, m.live, k, frames, member_timeout);
     std::map<std::uint32_t, ThrustCommand> commands;
     for (const auto& [id, a] : gathered.samples) {
       commands[id] = wire::from_wire(a);
