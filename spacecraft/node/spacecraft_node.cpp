@@ -227,7 +227,7 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
       }
       // The world asks again for a step we answered (our Actuation went to no one): the same answer.
       if (last_act && inbox.frame_again.exchange(Inbox::kNoStep) == last_act->step()) {
-        spdlog::warn("the world asks again for k={}: Actuation k={} again", last_act->step(), last_act->step());
+        spdlog::warn("the world asks again for k={}: our Actuation again", last_act->step());
         ep.actuation.write(*last_act);
       }
       ep.playback.service(ep.playback_hk, ep.playback_nav, ep.playback_maneuver);

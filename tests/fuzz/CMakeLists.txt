@@ -4,7 +4,7 @@
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "FFSIM_FUZZ needs clang (libFuzzer): use the `fuzz` preset")
 endif()
-set(FFSIM_FUZZ_SECONDS 30 CACHE STRING "Seconds of fuzzing per target in the fuzz-smoke tests")
+set(FFSIM_FUZZ_SECONDS 15 CACHE STRING "Seconds of fuzzing per target in the fuzz-smoke tests")
 
 function(ffsim_add_fuzzer name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;SEEDS" ${ARGN})

@@ -34,6 +34,7 @@ namespace bus = ffsim::bus;
 namespace {
 const std::string kSource = ffsim::test::source_dir();
 const std::string kBinary = ffsim::test::binary_dir();
+const std::string kQos = ffsim::test::test_qos_file();
 constexpr std::uint32_t kDomain = 57;
 
 struct Tmp {
@@ -45,7 +46,8 @@ int run_demo(const fs::path& tmp, const std::string& archive) {
   const std::string cmd = kBinary + "/bin/ffsim run " + kSource +
                           "/scenarios/demo.yaml --set duration_s=300 --realtime 60 --domain " +
                           std::to_string(kDomain) + " --runs-dir " + (tmp / "runs").string() + " --archive " +
-                          archive + " > " + (tmp / "out.txt").string() + " 2>&1";
+                          archive + (kQos.empty() ? "" : " --qos " + kQos) + " > " +
+                          (tmp / "out.txt").string() + " 2>&1";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -61,7 +63,7 @@ std::string run_output(const fs::path& tmp) {
 class Rogue {
  public:
   Rogue(bus::PeerIdentity who, int participant_id, std::uint32_t victim)
-      : participant_({kDomain, participant_id, std::move(who), false, ""}),
+      : participant_({kDomain, participant_id, std::move(who), false, kQos}),
         nav_(participant_, bus::topic::nav, bus::EndpointOptions::for_spacecraft(victim)),
         status_(participant_, bus::topic::step_status,
                 [this](const ffsim::StepStatus& s, const bus::SampleOrigin&) { step_ = s.step(); }),
@@ -126,7 +128,7 @@ TEST(Spoof, RoguesAreRejectedAndTheEstimatesDoNotMove) {
     // The rogues join a formation in flight (after step 5): identities are first come, first served
     // (participant.cpp), so the real spacecraft hold theirs by then.
     std::atomic<std::uint64_t> step{0};
-    bus::Participant watcher({kDomain, 112, {bus::ParticipantKind::tool, 112}, false, ""});
+    bus::Participant watcher({kDomain, 112, {bus::ParticipantKind::tool, 112}, false, kQos});
     bus::Reader<ffsim::StepStatus> status(
         watcher, bus::topic::step_status,
         [&](const ffsim::StepStatus& s, const bus::SampleOrigin&) { step = s.step(); });

@@ -28,6 +28,14 @@ inline std::string binary_dir() {
   return d ? d : "build";
 }
 
+// A Fast DDS profile file the tests pass to every participant they start (`--qos`), from FFSIM_TEST_QOS; empty:
+// ffsim's own. The tsan test preset sets tests/support/udp-loopback.xml (no shared memory: TSan cannot see
+// inside libfastrtps's shared-memory transport).
+inline std::string test_qos_file() {
+  const char* f = std::getenv("FFSIM_TEST_QOS");
+  return f ? f : "";
+}
+
 class TempDir {
  public:
   explicit TempDir(const std::string& prefix = "ffsim-test") {
