@@ -93,6 +93,8 @@ class Inbox {
     }
     if (wake) cv_.notify_one();
   }
+  // Wakes the loop for what is queued (a push that must first be counted elsewhere: Receipts).
+  void wake() { cv_.notify_one(); }
   std::deque<Sample> take(std::chrono::milliseconds wait) {
     std::unique_lock lock(mutex_);
     cv_.wait_for(lock, wait, [&] { return !queue_.empty(); });
@@ -222,13 +224,19 @@ auto on_telemetry(Receipts& rx, std::set<std::pair<std::uint64_t, std::uint32_t>
   return [&rx, seen](const T& x, const bus::SampleOrigin& origin) {
     if (!bus::spoken_by(origin, bus::ParticipantKind::spacecraft, x.sc_id())) return void(++rx.foreign);
     if (rx.reject(reflect::type_traits<T>::name.data(), x)) return;
+    // In the inbox before it counts for the barrier: the loop, seeing the step complete, drains the inbox into
+    // the snapshot, and must find this sample there.
+    rx.inbox.push(x, false);
     rx.seen(rx.*seen, x.step(), x.sc_id());
-    rx.inbox.push(x, x.step() == rx.decision_due.load());
+    if (x.step() == rx.decision_due.load()) rx.inbox.wake();
   };
 }
 inline auto on_status(Receipts& rx) {
   return [&rx](const ffsim::StepStatus& st, const bus::SampleOrigin& origin) {
     if (!bus::spoken_by(origin, bus::ParticipantKind::world, 0) || rx.reject("ffsim::StepStatus", st)) return;
+    // In the inbox before `reached` moves (as for telemetry above): the snapshot of a decision step takes
+    // the live set and the drops of the StepStatus just before it.
+    rx.inbox.push(st, false);
     {
       std::lock_guard lock(rx.mutex);
       rx.live = st.live_ids();
@@ -236,7 +244,7 @@ inline auto on_status(Receipts& rx) {
     if (st.step() + 1 > rx.reached.load()) rx.reached = st.step() + 1;
     rx.last_status_at = std::chrono::steady_clock::now().time_since_epoch().count();
     rx.first_status.set(st.step());
-    rx.inbox.push(st, true);
+    rx.inbox.wake();
   };
 }
 inline auto on_request(Receipts& rx) {

@@ -1,6 +1,7 @@
 #include "services/bus/participant.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 
 #include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
@@ -127,6 +128,16 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
     }
   }
   if (!options_.multi_host) {
+    // Fast DDS reads these at create_participant and turns any participant into a Discovery Server client
+    // of the addresses they name, past the profile checked below.
+    for (const char* name : {"ROS_DISCOVERY_SERVER", "FASTDDS_ENVIRONMENT_FILE"}) {
+      if (const char* value = std::getenv(name); value != nullptr && *value != '\0') {
+        throw InputError(fmt::format(
+            "refusing to start participant {}: {}={} would make Fast DDS a discovery-server client off "
+            "ffsim's loopback profile; unset it, or pass --multi-host",
+            format_identity(options_.identity), name, value));
+      }
+    }
     if (auto why = loopback_violation(qos)) {
       throw InputError(
           fmt::format("refusing to start participant {} off loopback: {}; pass --multi-host to allow it",

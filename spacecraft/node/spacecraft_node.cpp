@@ -325,11 +325,9 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
     inbox.frames.drop_before(k + 1);
     if (inbox.dropped) break;
   }
-  if (inbox.dropped) {
-    spdlog::warn("dropped by the world at k={}: safe mode, exiting 3", k);
-    return end.code = 3;
-  }
-  // A replay still going on when the run ends is finished first (bounded).
+  // Honest end (DESIGN §6), also for a member the world dropped (its steps before the drop are the run's):
+  // a replay still going on is finished first (bounded), then we wait until the ground's watermark covers what
+  // we keep; what it does not cover is not in the archive, and is said.
   ep.playback.finish(Clock::now() + member_timeout, ep.playback_hk, ep.playback_nav, ep.playback_maneuver);
   bool delivered = true;
   if (!ep.acknowledged(std::chrono::duration_cast<std::chrono::milliseconds>(member_timeout))) {
@@ -337,7 +335,6 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
                   k == 0 ? 0 : k - 1, cfg.member_timeout_s);
     delivered = false;
   }
-  // Honest end (DESIGN §6): what the ground's last watermark does not cover is not in the archive.
   if (o.expect_ground) {
     ep.playback.settle(Clock::now() + bus::final_watermark_wait(member_timeout), ep.playback_hk,
                        ep.playback_nav, ep.playback_maneuver);
@@ -355,6 +352,10 @@ int run_spacecraft(const scenario::FlightSoftwareConfig& cfg, const SpacecraftNo
   if (inbox.foreign > 0) spdlog::warn("foreign samples rejected count={}", inbox.foreign.load());
   if (inbox.rejected > 0)
     spdlog::warn("ill-formed or out-of-range samples rejected count={}", inbox.rejected.load());
+  if (inbox.dropped) {
+    spdlog::warn("dropped by the world at k={}: safe mode, exiting 3", k);
+    return end.code = 3;
+  }
   return end.code = stop || !delivered ? 1 : 0;
 }
 

@@ -4,8 +4,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -155,4 +157,20 @@ TEST(BusParticipant, QosFileReplacesARowAndMayNotLeaveLoopback) {
       << "participant id past 119";
   EXPECT_THROW(Participant(options(1, {ParticipantKind::tool, 3}, 101)), ffsim::InputError)
       << "domain past 100";
+}
+
+// Fast DDS turns a participant into a Discovery Server client of whatever these variables name, whatever its
+// QoS says: off loopback, they are refused (the address below is TEST-NET-2 and nothing is sent to it).
+TEST(BusParticipant, DiscoveryServerEnvironmentMayNotLeaveLoopback) {
+  for (const char* name : {"ROS_DISCOVERY_SERVER", "FASTDDS_ENVIRONMENT_FILE"}) {
+    ::setenv(name, name == std::string("ROS_DISCOVERY_SERVER") ? "198.51.100.1:11811" : "/tmp/none.json", 1);
+    try {
+      Participant p(options(4, {ParticipantKind::tool, 4}));
+      ADD_FAILURE() << name << " set: the participant started";
+    } catch (const ffsim::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+    ::unsetenv(name);
+  }
+  Participant p(options(4, {ParticipantKind::tool, 4}));  // and without them it starts
 }
